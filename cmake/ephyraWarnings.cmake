@@ -1,0 +1,23 @@
+# Warning and sanitizer flags for ephyra's own tests and examples (never for consumers).
+#   EPHYRA_WARNINGS_AS_ERRORS  -Werror on the project's own code (default ON)
+#   EPHYRA_SANITIZE            e.g. "address,undefined": build tests/examples with -fsanitize=...
+option(EPHYRA_WARNINGS_AS_ERRORS "Treat warnings in ephyra's own code as errors" ON)
+set(EPHYRA_SANITIZE "" CACHE STRING "Sanitizers for tests and examples, e.g. address,undefined")
+
+add_library(ephyra_project_options INTERFACE)
+target_compile_options(ephyra_project_options INTERFACE -Wall -Wextra -Wpedantic)
+if(EPHYRA_WARNINGS_AS_ERRORS)
+  target_compile_options(ephyra_project_options INTERFACE -Werror)
+endif()
+if(EPHYRA_SANITIZE)
+  target_compile_options(ephyra_project_options INTERFACE
+    -fsanitize=${EPHYRA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(ephyra_project_options INTERFACE -fsanitize=${EPHYRA_SANITIZE})
+endif()
+
+# ephyra_add_program(<name> <source>...): an executable of the project's own,
+# linked to ephyra with the project's warning and sanitizer flags.
+function(ephyra_add_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ephyra::ephyra ephyra_project_options)
+endfunction()

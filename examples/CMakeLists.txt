@@ -1,0 +1,23 @@
+# Each example is a folder examples/<name>/ with its own CMakeLists.txt, which
+# calls ephyra_add_example(<name> <sources>) and may register a `--validate`
+# smoke test labelled `example`.
+
+# ephyra_add_example(<name> <source>... [VALIDATE <args>...]): builds the
+# program and, when tests are on, registers `<name> --validate` as a CTest test
+# labelled `example`.
+function(ephyra_add_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "VALIDATE")
+  ephyra_add_program(${name} ${arg_UNPARSED_ARGUMENTS})
+  if(EPHYRA_BUILD_TESTS AND DEFINED arg_VALIDATE)
+    add_test(NAME example_${name} COMMAND ${name} ${arg_VALIDATE}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(example_${name} PROPERTIES LABELS example TIMEOUT 600)
+  endif()
+endfunction()
+
+file(GLOB EPHYRA_EXAMPLE_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS EPHYRA_EXAMPLE_DIRS)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
