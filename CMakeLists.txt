@@ -36,6 +36,9 @@ if(NOT TARGET Eigen3::Eigen)
   endif()
 endif()
 
+# Before the target: its INSTALL_INTERFACE include directory is CMAKE_INSTALL_INCLUDEDIR.
+include(GNUInstallDirs)
+
 add_library(ephyra INTERFACE)
 add_library(ephyra::ephyra ALIAS ephyra)
 target_compile_features(ephyra INTERFACE cxx_std_20)
@@ -45,7 +48,6 @@ target_include_directories(ephyra INTERFACE
 target_link_libraries(ephyra INTERFACE Eigen3::Eigen)
 
 if(EPHYRA_INSTALL)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   set(EPHYRA_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/ephyra/cmake)
 
