@@ -1,0 +1,7 @@
+// Output for ephyra runs: CSV time series, VTK XML (.vtu frames + .pvd collection) for
+// ParaView, and SVG plots for a quick look.
+#pragma once
+
+#include "ephyra/io/csv.hpp"
+#include "ephyra/io/vtk.hpp"
+#include "ephyra/io/svg.hpp"
