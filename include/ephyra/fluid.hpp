@@ -1,0 +1,10 @@
+// Umbrella header of the fluid slot: the graded tensor-product grid, boundary
+// conditions, the Taylor–Hood Q2Q1 Navier–Stokes / Stokes fluid and its VTK output.
+#pragma once
+
+#include "ephyra/fluid/boundary.hpp"
+#include "ephyra/fluid/element.hpp"
+#include "ephyra/fluid/grid.hpp"
+#include "ephyra/fluid/ordering.hpp"
+#include "ephyra/fluid/taylor_hood.hpp"
+#include "ephyra/fluid/vtk_output.hpp"

@@ -1,0 +1,1019 @@
+// TaylorHoodFluid: the incompressible Navier–Stokes solver of the paper (Pramanik et al.
+// 2023, Sec. II C, Eq. 5-6), Q2 velocity / Q1 continuous pressure on a graded rectangular
+// grid that translates with the swimmer (convective velocity u - w), stress-divergence
+// viscous form 2 mu eps(u):eps(v), time levels from a slot-4 velocity-form integrator
+// (Chung & Hulbert 1993; Jansen, Whiting & Hulbert 2000 for first-order systems) and
+// explicit, extrapolated convection, so the saddle-point operator is constant and is
+// factorised once per grid and time step.
+//
+// ---------------------------------------------------------------------------------
+// One time step, as the coupler drives it (t_n = t0 + n dt, never accumulated):
+//
+//   fluid.setup(integrator, dt);          // once: assemble A, factorise it
+//   ...
+//   fluid.set_frame_velocity(w);          // grid velocity over this step (lab frame)
+//   Vector& b = fluid.begin_step(t_n);    // moves the grid to X_{n+1} = X_n + dt w and
+//                                         // builds b: history, explicit convection,
+//                                         // body force, Dirichlet lifting at t_{n+1}
+//   fluid.add_point_force(p, f, b);       // optional: lab-frame point forces (N/m)
+//   fluid.solve(b, x);                    // one back-solve with the cached factor
+//   fluid.complete_step(x);               // x becomes level n+1
+//
+// The unknown vector x = [velocity dofs; scaled pressure dofs]: velocity node k has
+// dofs 2k (u_x) and 2k+1 (u_y) in m/s, lab frame; pressure node m has dof
+// num_velocity_dofs() + m holding p / pressure_scale() (pressure() returns p in Pa).
+//
+// The balance solved for v = u_{n+1} (w_m, w_f, c_a from the integrator; a = du/dt):
+//   M [w_m a_{n+1} + (1 - w_m) a_n] + w_f K u_{n+1} + (1 - w_f) K u_n + G p_f
+//       + N(u*) = F(t_n + w_f dt) + P C^T lambda,             D u_{n+1} = 0,
+// with a_{n+1} = a_hat + c_a u_{n+1}, u* = (1 + w_f) u_n - w_f u_{n-1} the linear
+// extrapolation to the force level, N(u*) = rho (u* - w) . grad u* and p_f the pressure
+// at the force level t_n + w_f dt (a Lagrange multiplier, like the coupling forces).
+//
+// Point forces and the influence matrix. A point force f (N per metre depth) at
+// lab point p is added by add_point_force as P C(p)^T f, where C(p) is the
+// interpolation row of velocity_stencil(p) and P zeroes the rows of Dirichlet-
+// constrained dofs (a force on a wall dof is taken by the wall). It is a force at the
+// integrator's force level t_n + w_f dt, like every other force of the balance. Then
+//     x = A^{-1} (b + P C^T f),   u(q) = C(q) x     for any point q,
+// so the velocity response is u(q) = C(q) A^{-1} b + [C(q) A^{-1} P C(p)^T] f. The
+// column A^{-1} P e_j is solve_unit(j, column) (zero for a constrained j), so the
+// influence matrix S = C A^{-1} P C^T of a point set is assembled from solve_unit
+// columns read through the stencils; it is symmetric because A is (Dirichlet rows and
+// columns are eliminated symmetrically). The pressure scaling only touches pressure
+// entries of x, never the velocity entries C reads, so no scaling enters S.
+// ---------------------------------------------------------------------------------
+#pragma once
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ephyra/concepts/integrator.hpp"
+#include "ephyra/errors.hpp"
+#include "ephyra/fluid/boundary.hpp"
+#include "ephyra/fluid/element.hpp"
+#include "ephyra/fluid/grid.hpp"
+#include "ephyra/fluid/ordering.hpp"
+#include "ephyra/fluid/vtk_output.hpp"
+#include "ephyra/time/velocity_form.hpp"
+#include "ephyra/types.hpp"
+
+namespace ephyra::fluid {
+
+/// \brief Convection on (Navier–Stokes) or off (Stokes), chosen at compile time.
+enum class ConvectionMode { navier_stokes, stokes };
+
+/// \brief Sparse direct solver of the saddle-point operator.
+///
+/// - `ldlt_amd`: SimplicialLDLT, AMD ordering, on the quasi-definite regularisation
+///   (pressure scaled, -eps on the pressure diagonal). The default: see bench_fluid.
+/// - `ldlt_nested_dissection`: the same LDL^T with a geometric nested-dissection
+///   ordering of the tensor grid (detail::nested_dissection_ordering).
+/// - `sparse_lu`: SparseLU (COLAMD) on the exact (unregularised) operator.
+enum class FluidLinearSolver { ldlt_amd, ldlt_nested_dissection, sparse_lu };
+
+inline std::string_view solver_name(FluidLinearSolver s) {
+  switch (s) {
+    case FluidLinearSolver::ldlt_amd: return "SimplicialLDLT+AMD";
+    case FluidLinearSolver::ldlt_nested_dissection: return "SimplicialLDLT+ND";
+    case FluidLinearSolver::sparse_lu: return "SparseLU+COLAMD";
+  }
+  return "?";
+}
+
+/// \brief Physical and numerical parameters of the fluid. Defaults: the paper's
+/// reference fluid (mu = 0.1 Pa s, rho_f = 1500 kg/m^3; Pramanik et al. 2023, Sec. II).
+struct TaylorHoodParameters {
+  double density = 1500.0;  ///< rho_f (kg/m^3; per unit depth in 2D)
+  double viscosity = 0.1;   ///< dynamic viscosity mu (Pa s)
+  FluidLinearSolver solver = FluidLinearSolver::ldlt_amd;
+  /// Pressure-block regularisation -eps I of the LDL^T solvers, relative to the largest
+  /// velocity diagonal (the scaled divergence block has the same size). Perturbs the
+  /// divergence constraint by about this relative amount; 0 is allowed only for sparse_lu.
+  double regularisation = 1e-14;
+  /// Iterative-refinement sweeps against the unregularised operator after each solve.
+  int refinement_steps = 0;
+  /// Reorder so that no pressure pivot of LDL^T is the bare -eps (see
+  /// detail::defer_pressure_pivots); off only to measure what it buys.
+  bool defer_pressure_pivots = true;
+
+  void validate() const {
+    require_positive("fluid.density", density, "kg/m^3");
+    require_positive("fluid.viscosity", viscosity, "Pa s");
+    if (solver == FluidLinearSolver::sparse_lu) {
+      require_in_range("fluid.regularisation", regularisation, 0.0, 1e-3);
+    } else {
+      require_in_open_closed("fluid.regularisation", regularisation, 0.0, 1e-3);
+    }
+    require_in_range("fluid.refinement_steps", refinement_steps, 0, 10);
+  }
+};
+
+/// \brief Options of the steady (Newton) solver.
+struct SteadySolveOptions {
+  double tolerance = 1e-10;  ///< on max|delta u| / max(1, max|u|)
+  int max_iterations = 30;
+  void validate() const {
+    require_positive("steady.tolerance", tolerance);
+    require_at_least("steady.max_iterations", max_iterations, 1);
+  }
+};
+
+/// \brief The sparse interpolation row of the velocity at a point: the 9 Q2 nodes of the
+/// element holding it, their x- and y-dof indices, and the shape-function weights.
+struct VelocityStencil {
+  std::array<index_type, 9> dof_x{};
+  std::array<index_type, 9> dof_y{};
+  std::array<double, 9> weight{};
+};
+
+/// \brief Velocity, velocity gradient (G(c, d) = d u_c / d x_d) and pressure at a point.
+struct FlowSample {
+  Vector2 velocity = Vector2::Zero();
+  Matrix2 gradient = Matrix2::Zero();
+  double pressure = 0.0;
+};
+
+/// \brief Body force per unit volume f(x, y, t) (N/m^3), lab-frame position.
+using BodyForceFunction = std::function<Vector2(double x, double y, double t)>;
+
+/// \brief Taylor–Hood Q2Q1 fluid on a co-moving rectangular grid; see the file comment
+/// for the step protocol and the point-force / influence-matrix relation.
+/// \tparam Mode `navier_stokes` (explicit extrapolated convection) or `stokes`.
+template <ConvectionMode Mode = ConvectionMode::navier_stokes>
+class BasicTaylorHoodFluid {
+ public:
+  using scalar_type = double;
+  using time_type = double;
+  using parameters_type = TaylorHoodParameters;
+  using stencil_type = VelocityStencil;
+  static constexpr bool has_convection = (Mode == ConvectionMode::navier_stokes);
+
+  /// \brief Checks the parameters and boundary conditions and numbers the dofs.
+  BasicTaylorHoodFluid(RectilinearGrid grid, BoundaryConditions bcs, const TaylorHoodParameters& p = {})
+      : m_grid(std::move(grid)), m_bcs(std::move(bcs)), m_par(p) {
+    m_par.validate();
+    m_bcs.validate();
+    if (m_grid.x_lines().size() < 2 || m_grid.y_lines().size() < 2)
+      throw InvalidParameter("fluid.grid: empty grid (must have at least one element)");
+    m_nex = m_grid.elements_x();
+    m_ney = m_grid.elements_y();
+    m_nvx = 2 * m_nex + 1;
+    m_nvy = 2 * m_ney + 1;
+    m_npx = m_nex + 1;
+    m_nv = 2 * static_cast<index_type>(m_nvx) * m_nvy;
+    m_np = static_cast<index_type>(m_nex + 1) * (m_ney + 1);
+    m_n = m_nv + m_np;
+    number_constraints();
+    m_u.setZero(m_nv);
+    m_a.setZero(m_nv);
+    m_u_prev.setZero(m_nv);
+    m_a_hat.setZero(m_nv);
+    m_history.setZero(m_nv);
+    m_u_star.setZero(m_nv);
+    m_pressure.setZero(m_np);
+    m_rhs.setZero(m_n);
+    m_x.setZero(m_n);
+    m_unit.setZero(m_n);
+    m_refine_rhs.setZero(m_n);
+    m_residual.setZero(m_n);
+    m_correction.setZero(m_n);
+    m_perm_work.setZero(m_n);
+    m_constraint_values.setZero(static_cast<index_type>(m_constraints.size()));
+  }
+
+  // ---- set-up ------------------------------------------------------------------
+
+  /// \brief Assembles the step operator A = w_m c_a M + w_f K with the divergence
+  /// blocks and factorises it once. Call again only if dt or the integrator change.
+  template <concepts::integrator_model Integrator>
+  void setup(const Integrator& integrator, double dt) {
+    require_positive("fluid.dt", dt, "s");
+    m_weights = integrator.weights(dt);
+    // holds a copy of the integrator, not of `this`: the fluid stays copyable and movable
+    m_predict = [integrator](const time::VelocityFormWeights& w, const Vector& v, const Vector& a, Vector& a_hat) {
+      integrator.predict_first_order(w, v, a, a_hat);
+    };
+    assemble_step_operator();
+    factorise();
+    m_ready = true;
+  }
+
+  /// \brief Sets the body force per unit volume (N/m^3), evaluated at the force level.
+  void set_body_force(BodyForceFunction f) { m_body_force = std::move(f); }
+
+  /// \brief Initial state: time t0, velocity dofs u0 and their rate a0 = du/dt (m/s^2).
+  void set_initial_state(double t0, const Vector& u0, const Vector& a0) {
+    require_finite("fluid.t0", t0, "s");
+    if (u0.size() != m_nv || a0.size() != m_nv) {
+      std::ostringstream os;
+      os << "fluid.initial_state size = " << u0.size() << ", " << a0.size() << ": must be " << m_nv;
+      throw InvalidParameter(os.str());
+    }
+    m_t0 = t0;
+    m_time = t0;
+    m_step = 0;
+    m_u = u0;
+    m_a = a0;
+    m_u_prev = u0;
+    m_have_previous = false;
+  }
+
+  // ---- frame -------------------------------------------------------------------
+
+  /// \brief Velocity w of the grid (lab frame, m/s) over the next step.
+  void set_frame_velocity(const Vector2& w) { m_w = w; }
+  /// \brief Lab-frame position X of the grid's origin (grid point xi sits at X + xi).
+  void set_frame_offset(const Vector2& x) { m_offset = x; }
+  [[nodiscard]] const Vector2& frame_velocity() const { return m_w; }
+  [[nodiscard]] const Vector2& frame_offset() const { return m_offset; }
+
+  // ---- one step ----------------------------------------------------------------
+
+  /// \brief Opens the step t_n -> t_n + dt: moves the grid to X_n + dt w and returns the
+  /// right-hand side b (a reference to a preallocated member vector).
+  Vector& begin_step(double t_n) {
+    require_ready("begin_step");
+    m_t_n = t_n;
+    const double dt = m_weights.dt;
+    m_offset += dt * m_w;
+    m_predict(m_weights, m_u, m_a, m_a_hat);
+    m_history = m_weights.w_m * m_a_hat + (1.0 - m_weights.w_m) * m_a;
+    if constexpr (has_convection) {
+      if (m_have_previous) {
+        m_u_star = (1.0 + m_weights.w_f) * m_u - m_weights.w_f * m_u_prev;
+      } else {
+        m_u_star = m_u;
+      }
+    }
+    m_rhs.setZero();
+    add_explicit_terms<has_convection, true>(m_u_star, m_history, m_weights.force_time(t_n), m_rhs);
+    if (m_weights.w_f != 1.0) {
+      m_rhs.head(m_nv).noalias() -= (1.0 - m_weights.w_f) * (m_viscous * m_u);
+    }
+    evaluate_constraints(t_n + dt, m_constraint_values);
+    m_rhs.noalias() -= m_lift * m_constraint_values;
+    for (std::size_t c = 0; c < m_constraints.size(); ++c) {
+      const auto dof = m_constraints[c].dof;
+      m_rhs[dof] = m_constraint_diagonal[static_cast<index_type>(c)] * m_constraint_values[static_cast<index_type>(c)];
+    }
+    return m_rhs;
+  }
+
+  /// \brief Adds a lab-frame point force (N/m) at lab point p to the momentum rows of rhs
+  /// (transpose of interpolation; rows of constrained dofs are left alone).
+  void add_point_force(const Vector2& p, const Vector2& force, Vector& rhs) const {
+    const VelocityStencil s = velocity_stencil(p);
+    for (int k = 0; k < 9; ++k) {
+      if (m_constraint_of[static_cast<std::size_t>(s.dof_x[k])] < 0) rhs[s.dof_x[k]] += s.weight[k] * force.x();
+      if (m_constraint_of[static_cast<std::size_t>(s.dof_y[k])] < 0) rhs[s.dof_y[k]] += s.weight[k] * force.y();
+    }
+  }
+
+  /// \brief x = A^{-1} rhs with the cached factor (x and rhs may be the same vector).
+  void solve(const Vector& rhs, Vector& x) {
+    require_ready("solve");
+    if (x.size() != m_n) x.resize(m_n);
+    if (m_par.refinement_steps > 0) {
+      m_refine_rhs = rhs;  // rhs may alias x
+      back_solve(m_refine_rhs, x);
+      for (int k = 0; k < m_par.refinement_steps; ++k) {
+        residual_of_exact(m_refine_rhs, x, m_residual);
+        back_solve(m_residual, m_correction);
+        x += m_correction;
+      }
+    } else {
+      back_solve(rhs, x);
+    }
+  }
+
+  /// \brief column = A^{-1} P e_dof: the response to a unit force on dof (zero if the dof
+  /// is constrained). Columns of the symmetric influence matrix.
+  void solve_unit(index_type dof, Vector& column) {
+    require_ready("solve_unit");
+    if (dof < 0 || dof >= m_n) {
+      std::ostringstream os;
+      os << "fluid.solve_unit dof = " << dof << ": must be in [0, " << m_n << ")";
+      throw InvalidParameter(os.str());
+    }
+    if (column.size() != m_n) column.resize(m_n);
+    if (m_constraint_of[static_cast<std::size_t>(dof)] >= 0) {
+      column.setZero();
+      return;
+    }
+    m_unit.setZero();
+    m_unit[dof] = 1.0;
+    solve(m_unit, column);
+  }
+
+  /// \brief Accepts x as level n+1; throws SolverFailure (time, step) on non-finite values.
+  void complete_step(const Vector& x) {
+    require_ready("complete_step");
+    const double t_new = m_t_n + m_weights.dt;
+    if (x.size() != m_n || !x.allFinite()) {
+      throw SolverFailure("TaylorHoodFluid: non-finite velocity or pressure", t_new, m_step + 1,
+                          std::numeric_limits<double>::quiet_NaN());
+    }
+    m_u_prev = m_u;
+    m_u = x.head(m_nv);
+    m_a = m_a_hat + m_weights.c_a * m_u;
+    m_pressure = m_pressure_scale * x.tail(m_np);
+    m_have_previous = true;
+    ++m_step;
+    m_time = t_new;
+  }
+
+  /// \brief Convenience for a fluid alone: `steps` steps from the current level, at
+  /// t_n = t0 + n dt, the frame velocity held.
+  void advance(std::size_t steps) {
+    for (std::size_t s = 0; s < steps; ++s) {
+      const double t_n = m_t0 + static_cast<double>(m_step) * m_weights.dt;
+      begin_step(t_n);
+      solve(m_rhs, m_x);
+      complete_step(m_x);
+    }
+  }
+
+  // ---- steady state ------------------------------------------------------------
+
+  /// \brief Steady flow in the grid frame (frame velocity w held, boundary data at time())
+  /// by Newton's method on the full nonlinear system (reassembled and LU-factorised per
+  /// iteration: for steady problems, not the time loop). Returns the iterations used.
+  int solve_steady(const SteadySolveOptions& opt = {}) {
+    opt.validate();
+    std::vector<Triplet> base;
+    base.reserve(static_cast<std::size_t>(m_nex) * m_ney * 468);
+    double max_diag = 0;
+    double max_div = 0;
+    element_triplets(0.0, 1.0, base, max_diag, max_div);
+    const double s = max_diag / max_div;
+    for (auto& t : base) {
+      if (t.row() >= m_nv || t.col() >= m_nv) t = Triplet(t.row(), t.col(), s * t.value());
+    }
+    SparseMatrix k_full(m_n, m_n);
+    k_full.setFromTriplets(base.begin(), base.end());
+    Vector x = Vector::Zero(m_n);
+    x.head(m_nv) = m_u;
+    x.tail(m_np) = m_pressure / s;
+    Vector values(static_cast<index_type>(m_constraints.size()));
+    evaluate_constraints(m_time, values);
+    for (std::size_t c = 0; c < m_constraints.size(); ++c) x[m_constraints[c].dof] = values[static_cast<index_type>(c)];
+    Vector force = Vector::Zero(m_n);
+    Vector none = Vector::Zero(m_nv);
+    Vector residual(m_n);
+    Eigen::SparseLU<SparseMatrix> lu;
+    std::vector<Triplet> trip;
+    for (int it = 1; it <= opt.max_iterations; ++it) {
+      // R = K x + N(u) - F (add_explicit_terms adds -N + F into `force`)
+      force.setZero();
+      const Vector u = x.head(m_nv);
+      add_explicit_terms<has_convection, false>(u, none, m_time, force);
+      residual.noalias() = k_full * x;
+      residual -= force;
+      for (const auto& c : m_constraints) residual[c.dof] = 0.0;
+      trip = base;
+      if constexpr (has_convection) convection_jacobian_triplets(u, trip);
+      std::vector<Triplet> filtered;
+      filtered.reserve(trip.size());
+      for (const auto& t : trip) {
+        if (m_constraint_of[static_cast<std::size_t>(t.row())] < 0 && m_constraint_of[static_cast<std::size_t>(t.col())] < 0)
+          filtered.push_back(t);
+      }
+      for (const auto& c : m_constraints) filtered.emplace_back(static_cast<int>(c.dof), static_cast<int>(c.dof), 1.0);
+      SparseMatrix jac(m_n, m_n);
+      jac.setFromTriplets(filtered.begin(), filtered.end());
+      lu.compute(jac);
+      if (lu.info() != Eigen::Success) throw SolverFailure("TaylorHoodFluid::solve_steady: LU failed", m_time, static_cast<std::size_t>(it), residual.norm());
+      const Vector delta = lu.solve(-residual);
+      x += delta;
+      const double change = delta.head(m_nv).lpNorm<Eigen::Infinity>();
+      const double scale = std::max(1.0, x.head(m_nv).lpNorm<Eigen::Infinity>());
+      if (!x.allFinite()) throw SolverFailure("TaylorHoodFluid::solve_steady: non-finite iterate", m_time, static_cast<std::size_t>(it), change);
+      if (change <= opt.tolerance * scale) {
+        m_u = x.head(m_nv);
+        m_u_prev = m_u;
+        m_a.setZero();
+        m_pressure = s * x.tail(m_np);
+        return it;
+      }
+    }
+    throw SolverFailure("TaylorHoodFluid::solve_steady: Newton did not converge", m_time,
+                        static_cast<std::size_t>(opt.max_iterations), residual.norm());
+  }
+
+  // ---- point queries (lab coordinates) -------------------------------------------
+
+  /// \brief Interpolation row of the velocity at lab point p; throws if p is outside.
+  [[nodiscard]] VelocityStencil velocity_stencil(const Vector2& p) const {
+    int i = 0, j = 0;
+    double s = 0, t = 0;
+    locate(p, i, j, s, t);
+    VelocityStencil st;
+    std::array<double, 3> ns{}, nt{};
+    for (int a = 0; a < 3; ++a) {
+      ns[static_cast<std::size_t>(a)] = detail::quadratic(a, s);
+      nt[static_cast<std::size_t>(a)] = detail::quadratic(a, t);
+    }
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) {
+        const int k = 3 * b + a;
+        const index_type node = velocity_node(2 * i + a, 2 * j + b);
+        st.dof_x[static_cast<std::size_t>(k)] = 2 * node;
+        st.dof_y[static_cast<std::size_t>(k)] = 2 * node + 1;
+        st.weight[static_cast<std::size_t>(k)] = ns[static_cast<std::size_t>(a)] * nt[static_cast<std::size_t>(b)];
+      }
+    }
+    return st;
+  }
+
+  /// \brief Velocity (lab frame) at lab point p.
+  [[nodiscard]] Vector2 interpolate_velocity(const Vector2& p) const {
+    const VelocityStencil s = velocity_stencil(p);
+    Vector2 u(0.0, 0.0);
+    for (std::size_t k = 0; k < 9; ++k) u += s.weight[k] * Vector2(m_u[s.dof_x[k]], m_u[s.dof_y[k]]);
+    return u;
+  }
+
+  /// \brief Velocity, gradient and pressure at lab point p.
+  [[nodiscard]] FlowSample evaluate(const Vector2& p) const {
+    int i = 0, j = 0;
+    double s = 0, t = 0;
+    locate(p, i, j, s, t);
+    const double hx = m_grid.width(i), hy = m_grid.height(j);
+    FlowSample out;
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) {
+        const index_type node = velocity_node(2 * i + a, 2 * j + b);
+        const Vector2 u(m_u[2 * node], m_u[2 * node + 1]);
+        const double n = detail::quadratic(a, s) * detail::quadratic(b, t);
+        const double dx = detail::quadratic_derivative(a, s) * detail::quadratic(b, t) * 2.0 / hx;
+        const double dy = detail::quadratic(a, s) * detail::quadratic_derivative(b, t) * 2.0 / hy;
+        out.velocity += n * u;
+        out.gradient.col(0) += dx * u;
+        out.gradient.col(1) += dy * u;
+      }
+    }
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a)
+        out.pressure += detail::linear(a, s) * detail::linear(b, t) * m_pressure[pressure_node(i + a, j + b)];
+    return out;
+  }
+
+  // ---- accessors -----------------------------------------------------------------
+
+  [[nodiscard]] index_type num_dofs() const { return m_n; }
+  [[nodiscard]] index_type num_velocity_dofs() const { return m_nv; }
+  [[nodiscard]] index_type num_pressure_dofs() const { return m_np; }
+  /// \brief Velocity dofs (m/s): node k = j (2 nx + 1) + i at dofs 2k, 2k+1.
+  [[nodiscard]] const Vector& velocity() const { return m_u; }
+  /// \brief du/dt of the velocity dofs at the current level (m/s^2).
+  [[nodiscard]] const Vector& velocity_rate() const { return m_a; }
+  /// \brief Pressure at the Q1 nodes (Pa), the force level of the last step. When the
+  /// velocity is given on the whole boundary the level is fixed by p = 0 at the
+  /// bottom-left node.
+  [[nodiscard]] const Vector& pressure() const { return m_pressure; }
+  [[nodiscard]] double time() const { return m_time; }
+  [[nodiscard]] std::size_t step_count() const { return m_step; }
+  [[nodiscard]] double dt() const { return m_weights.dt; }
+  [[nodiscard]] const time::VelocityFormWeights& weights() const { return m_weights; }
+  [[nodiscard]] const RectilinearGrid& grid() const { return m_grid; }
+  [[nodiscard]] const TaylorHoodParameters& parameters() const { return m_par; }
+  [[nodiscard]] const BoundaryConditions& boundary_conditions() const { return m_bcs; }
+  /// \brief The right-hand-side vector built by begin_step.
+  [[nodiscard]] Vector& rhs() { return m_rhs; }
+  /// \brief Pressure dof = p / pressure_scale().
+  [[nodiscard]] double pressure_scale() const { return m_pressure_scale; }
+  /// \brief The factorised step operator A (regularised for the LDL^T solvers).
+  [[nodiscard]] const SparseMatrix& step_operator() const { return m_operator; }
+  /// \brief True if global dof is Dirichlet-constrained (or the pinned pressure).
+  [[nodiscard]] bool is_constrained(index_type dof) const { return m_constraint_of[static_cast<std::size_t>(dof)] >= 0; }
+  /// \brief Nonzeros of the factor (L of LDL^T, or L + U of the LU).
+  [[nodiscard]] index_type factor_nonzeros() const { return m_factor_nonzeros; }
+  /// \brief Memory of the factor's values and indices (bytes, approximate).
+  [[nodiscard]] std::size_t factor_bytes() const {
+    return static_cast<std::size_t>(m_factor_nonzeros) * (sizeof(double) + sizeof(int)) +
+           static_cast<std::size_t>(m_n) * (2 * sizeof(int) + sizeof(double));
+  }
+  /// \brief Global index of velocity node (i, j), i in [0, 2 nx], j in [0, 2 ny].
+  [[nodiscard]] index_type velocity_node(int i, int j) const { return static_cast<index_type>(j) * m_nvx + i; }
+  /// \brief Index (within pressure()) of pressure node (i, j), i in [0, nx], j in [0, ny].
+  [[nodiscard]] index_type pressure_node(int i, int j) const { return static_cast<index_type>(j) * m_npx + i; }
+  /// \brief Lab-frame position of velocity node (i, j).
+  [[nodiscard]] Vector2 node_position(int i, int j) const {
+    return Vector2(m_grid.node_x(i), m_grid.node_y(j)) + m_offset;
+  }
+  [[nodiscard]] int velocity_nodes_x() const { return m_nvx; }
+  [[nodiscard]] int velocity_nodes_y() const { return m_nvy; }
+
+  /// \brief ||b - K x|| / ||b|| for the exact (unregularised) step operator K.
+  [[nodiscard]] double relative_residual(const Vector& b, const Vector& x) const {
+    Vector r(m_n);
+    residual_of_exact(b, x, r);
+    return r.norm() / std::max(b.norm(), std::numeric_limits<double>::min());
+  }
+
+  /// \brief Writes the current frame as VTK XML unstructured grid (.vtu): biquadratic
+  /// cells, point data velocity, pressure (Q1 interpolated) and vorticity (nodal average).
+  void write_vtu(const std::string& path) const {
+    const auto nodes = static_cast<std::size_t>(m_nvx) * static_cast<std::size_t>(m_nvy);
+    std::vector<double> px(nodes), py(nodes), vorticity(nodes, 0.0), count(nodes, 0.0), pressure(nodes, 0.0);
+    for (int j = 0; j < m_nvy; ++j)
+      for (int i = 0; i < m_nvx; ++i) {
+        const auto k = static_cast<std::size_t>(velocity_node(i, j));
+        const Vector2 x = node_position(i, j);
+        px[k] = x.x();
+        py[k] = x.y();
+      }
+    // vorticity dv/dx - du/dy: averaged over the elements sharing a node
+    for (int ej = 0; ej < m_ney; ++ej)
+      for (int ei = 0; ei < m_nex; ++ei) {
+        const double hx = m_grid.width(ei), hy = m_grid.height(ej);
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a) {
+            const double s = a - 1.0, t = b - 1.0;
+            double w = 0;
+            for (int bb = 0; bb < 3; ++bb)
+              for (int aa = 0; aa < 3; ++aa) {
+                const index_type node = velocity_node(2 * ei + aa, 2 * ej + bb);
+                w += detail::quadratic_derivative(aa, s) * detail::quadratic(bb, t) * 2.0 / hx * m_u[2 * node + 1] -
+                     detail::quadratic(aa, s) * detail::quadratic_derivative(bb, t) * 2.0 / hy * m_u[2 * node];
+              }
+            const auto k = static_cast<std::size_t>(velocity_node(2 * ei + a, 2 * ej + b));
+            vorticity[k] += w;
+            count[k] += 1.0;
+            double p = 0;
+            for (int bb = 0; bb < 2; ++bb)
+              for (int aa = 0; aa < 2; ++aa)
+                p += detail::linear(aa, s) * detail::linear(bb, t) * m_pressure[pressure_node(ei + aa, ej + bb)];
+            pressure[k] = p;
+          }
+      }
+    for (std::size_t k = 0; k < nodes; ++k) vorticity[k] /= count[k];
+    std::vector<std::array<index_type, 9>> cells;
+    cells.reserve(static_cast<std::size_t>(m_nex) * static_cast<std::size_t>(m_ney));
+    for (int ej = 0; ej < m_ney; ++ej)
+      for (int ei = 0; ei < m_nex; ++ei) {
+        const int i = 2 * ei, j = 2 * ej;
+        // VTK_BIQUADRATIC_QUAD: corners counter-clockwise, edge midpoints, centre
+        cells.push_back({velocity_node(i, j), velocity_node(i + 2, j), velocity_node(i + 2, j + 2),
+                         velocity_node(i, j + 2), velocity_node(i + 1, j), velocity_node(i + 2, j + 1),
+                         velocity_node(i + 1, j + 2), velocity_node(i, j + 1), velocity_node(i + 1, j + 1)});
+      }
+    std::vector<double> ux(nodes), uy(nodes);
+    for (std::size_t k = 0; k < nodes; ++k) {
+      ux[k] = m_u[static_cast<index_type>(2 * k)];
+      uy[k] = m_u[static_cast<index_type>(2 * k + 1)];
+    }
+    detail::write_biquadratic_vtu(path, px, py, cells, ux, uy, pressure, vorticity, m_time);
+  }
+
+ private:
+  struct Constraint {
+    index_type dof;
+    int component;                         // 0: x, 1: y, -1: pinned pressure
+    const VelocityFunction* function;      // nullptr: symmetry (u_n = w_n) or pressure pin
+    double xi, eta;                        // frame coordinates of the node
+  };
+
+  void require_ready(const char* what) const {
+    if (!m_ready)
+      throw InvalidParameter(std::string("TaylorHoodFluid::") + what + ": setup(integrator, dt) has not been called");
+  }
+
+  void number_constraints() {
+    m_constraint_of.assign(static_cast<std::size_t>(m_n), -1);
+    std::vector<std::pair<const VelocityFunction*, int>> owner(static_cast<std::size_t>(m_nv), {nullptr, 0});
+    // 0 = free, 1 = velocity function, 2 = symmetry (value w_n)
+    auto apply = [&](Side side) {
+      const BoundaryCondition& bc = m_bcs.on(side);
+      const bool vertical = (side == Side::left || side == Side::right);
+      const int line = side == Side::left ? 0 : side == Side::right ? m_nvx - 1 : side == Side::bottom ? 0 : m_nvy - 1;
+      const int count = vertical ? m_nvy : m_nvx;
+      for (int k = 0; k < count; ++k) {
+        const index_type node = vertical ? velocity_node(line, k) : velocity_node(k, line);
+        if (bc.kind == BoundaryCondition::Kind::velocity) {
+          for (int c = 0; c < 2; ++c) owner[static_cast<std::size_t>(2 * node + c)] = {&bc.velocity_function, 1};
+        } else if (bc.kind == BoundaryCondition::Kind::symmetry) {
+          const int c = vertical ? 0 : 1;
+          owner[static_cast<std::size_t>(2 * node + c)] = {nullptr, 2};
+        }
+      }
+    };
+    for (Side s : {Side::bottom, Side::top, Side::left, Side::right}) apply(s);
+    m_constraints.clear();
+    for (int j = 0; j < m_nvy; ++j)
+      for (int i = 0; i < m_nvx; ++i)
+        for (int c = 0; c < 2; ++c) {
+          const index_type dof = 2 * velocity_node(i, j) + c;
+          const auto& o = owner[static_cast<std::size_t>(dof)];
+          if (o.second == 0) continue;
+          m_constraint_of[static_cast<std::size_t>(dof)] = static_cast<int>(m_constraints.size());
+          m_constraints.push_back({dof, c, o.second == 1 ? o.first : nullptr, m_grid.node_x(i), m_grid.node_y(j)});
+        }
+    if (m_bcs.pressure_level_free()) {
+      const index_type dof = m_nv + pressure_node(0, 0);
+      m_constraint_of[static_cast<std::size_t>(dof)] = static_cast<int>(m_constraints.size());
+      m_constraints.push_back({dof, -1, nullptr, 0.0, 0.0});
+    }
+  }
+
+  // Dirichlet values at time t, grid at the current offset.
+  void evaluate_constraints(double t, Vector& values) const {
+    for (std::size_t c = 0; c < m_constraints.size(); ++c) {
+      const Constraint& k = m_constraints[c];
+      double v = 0.0;
+      if (k.component >= 0) {
+        if (k.function != nullptr) {
+          v = (*k.function)(k.xi + m_offset.x(), k.eta + m_offset.y(), t, m_w)[k.component];
+        } else {
+          v = m_w[k.component];
+        }
+      }
+      values[static_cast<index_type>(c)] = v;
+    }
+  }
+
+  // Element matrices mass_coef * M + visc_coef * K and the divergence blocks, unscaled,
+  // as triplets over all dofs. Records max velocity diagonal and max |divergence| entry.
+  void element_triplets(double mass_coef, double visc_coef, std::vector<Triplet>& out, double& max_diag,
+                        double& max_div) const {
+    const double rho = m_par.density, mu = m_par.viscosity;
+    std::array<index_type, 18> vd{};
+    std::array<index_type, 4> pd{};
+    Eigen::Matrix<double, 18, 18> ae;
+    Eigen::Matrix<double, 4, 18> be;
+    for (int ej = 0; ej < m_ney; ++ej)
+      for (int ei = 0; ei < m_nex; ++ei) {
+        const double hx = m_grid.width(ei), hy = m_grid.height(ej);
+        const double jac = 0.25 * hx * hy, gx = 2.0 / hx, gy = 2.0 / hy;
+        element_dofs(ei, ej, vd, pd);
+        ae.setZero();
+        be.setZero();
+        for (int q = 0; q < detail::Q2Q1Tables::nq; ++q) {
+          const double wq = m_tables.weight[q] * jac;
+          const auto& n = m_tables.n[q];
+          for (int k = 0; k < 9; ++k) {
+            const double nxk = m_tables.dn_ds[q][k] * gx, nyk = m_tables.dn_dt[q][k] * gy;
+            for (int l = 0; l < 9; ++l) {
+              const double nxl = m_tables.dn_ds[q][l] * gx, nyl = m_tables.dn_dt[q][l] * gy;
+              const double m = mass_coef * rho * n[k] * n[l];
+              ae(2 * k, 2 * l) += wq * (m + visc_coef * mu * (2.0 * nxk * nxl + nyk * nyl));
+              ae(2 * k + 1, 2 * l + 1) += wq * (m + visc_coef * mu * (nxk * nxl + 2.0 * nyk * nyl));
+              ae(2 * k, 2 * l + 1) += wq * visc_coef * mu * nyk * nxl;
+              ae(2 * k + 1, 2 * l) += wq * visc_coef * mu * nxk * nyl;
+            }
+            for (int m = 0; m < 4; ++m) {
+              be(m, 2 * k) -= wq * m_tables.l[q][m] * nxk;
+              be(m, 2 * k + 1) -= wq * m_tables.l[q][m] * nyk;
+            }
+          }
+        }
+        for (int r = 0; r < 18; ++r) {
+          max_diag = std::max(max_diag, ae(r, r));
+          for (int c = 0; c < 18; ++c) out.emplace_back(static_cast<int>(vd[r]), static_cast<int>(vd[c]), ae(r, c));
+        }
+        for (int m = 0; m < 4; ++m)
+          for (int c = 0; c < 18; ++c) {
+            max_div = std::max(max_div, std::abs(be(m, c)));
+            out.emplace_back(static_cast<int>(pd[m]), static_cast<int>(vd[c]), be(m, c));
+            out.emplace_back(static_cast<int>(vd[c]), static_cast<int>(pd[m]), be(m, c));
+          }
+      }
+  }
+
+  void element_dofs(int ei, int ej, std::array<index_type, 18>& vd, std::array<index_type, 4>& pd) const {
+    for (int b = 0; b < 3; ++b)
+      for (int a = 0; a < 3; ++a) {
+        const index_type node = velocity_node(2 * ei + a, 2 * ej + b);
+        const auto k = static_cast<std::size_t>(3 * b + a);
+        vd[2 * k] = 2 * node;
+        vd[2 * k + 1] = 2 * node + 1;
+      }
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a) pd[static_cast<std::size_t>(2 * b + a)] = m_nv + pressure_node(ei + a, ej + b);
+  }
+
+  // The constant step operator: symmetric elimination of the constraints, pressure
+  // scaled by s = max A_ii / max |D_ij|, -eps on the free pressure diagonal.
+  void assemble_step_operator() {
+    std::vector<Triplet> trip;
+    trip.reserve(static_cast<std::size_t>(m_nex) * static_cast<std::size_t>(m_ney) * 468);
+    double max_diag = 0, max_div = 0;
+    element_triplets(m_weights.mass_factor(), m_weights.damping_factor(), trip, max_diag, max_div);
+    m_pressure_scale = max_diag / max_div;
+    m_max_diagonal = max_diag;
+    m_eps = m_par.regularisation * max_diag;
+    const auto nc = static_cast<index_type>(m_constraints.size());
+    m_constraint_diagonal.setZero(nc);
+    std::vector<Triplet> op, lift;
+    op.reserve(trip.size());
+    for (const auto& t : trip) {
+      double v = t.value();
+      if (t.row() >= m_nv || t.col() >= m_nv) v *= m_pressure_scale;
+      const int ci = m_constraint_of[static_cast<std::size_t>(t.row())];
+      const int cj = m_constraint_of[static_cast<std::size_t>(t.col())];
+      if (ci < 0 && cj < 0) {
+        op.emplace_back(t.row(), t.col(), v);
+      } else if (ci < 0) {
+        lift.emplace_back(t.row(), cj, v);
+      } else if (t.row() == t.col()) {
+        m_constraint_diagonal[ci] += v;
+      }
+    }
+    for (index_type c = 0; c < nc; ++c) {
+      if (m_constraints[static_cast<std::size_t>(c)].component < 0) m_constraint_diagonal[c] = max_diag;
+      const auto dof = static_cast<int>(m_constraints[static_cast<std::size_t>(c)].dof);
+      op.emplace_back(dof, dof, m_constraint_diagonal[c]);
+    }
+    if (m_par.solver != FluidLinearSolver::sparse_lu || m_par.regularisation > 0) {
+      for (index_type p = m_nv; p < m_n; ++p)
+        if (m_constraint_of[static_cast<std::size_t>(p)] < 0) op.emplace_back(static_cast<int>(p), static_cast<int>(p), -m_eps);
+    }
+    m_operator.resize(m_n, m_n);
+    m_operator.setFromTriplets(op.begin(), op.end());
+    m_operator.makeCompressed();
+    m_lift.resize(m_n, nc);
+    m_lift.setFromTriplets(lift.begin(), lift.end());
+    m_lift.makeCompressed();
+    if (m_weights.w_f != 1.0) {
+      // unconstrained viscous matrix for the (1 - w_f) K u_n history term
+      std::vector<Triplet> kt;
+      kt.reserve(static_cast<std::size_t>(m_nex) * static_cast<std::size_t>(m_ney) * 324);
+      double d0 = 0, d1 = 0;
+      std::vector<Triplet> all;
+      all.reserve(trip.size());
+      element_triplets(0.0, 1.0, all, d0, d1);
+      for (const auto& t : all)
+        if (t.row() < m_nv && t.col() < m_nv) kt.push_back(t);
+      m_viscous.resize(m_nv, m_nv);
+      m_viscous.setFromTriplets(kt.begin(), kt.end());
+      m_viscous.makeCompressed();
+    }
+  }
+
+  void factorise() {
+    bool ok = true;
+    switch (m_par.solver) {
+      case FluidLinearSolver::ldlt_amd:
+      case FluidLinearSolver::ldlt_nested_dissection: {
+        // The ordering is applied here rather than inside SimplicialLDLT so that the
+        // back-solve permutes out of place into preallocated vectors (Eigen's in-place
+        // permutation allocates a mask on every solve).
+        if (m_par.solver == FluidLinearSolver::ldlt_amd) {
+          Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+          Eigen::AMDOrdering<int>()(m_operator, pinv);
+          m_perm = pinv.inverse();
+        } else {
+          m_perm = detail::nested_dissection_ordering(m_nex, m_ney);
+        }
+        if (m_par.defer_pressure_pivots) detail::defer_pressure_pivots(m_operator, m_nv, m_perm);
+        SparseMatrix permuted(m_n, m_n);
+        permuted = m_operator.twistedBy(m_perm);
+        m_factor.ldlt = std::make_unique<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>>();
+        m_factor.ldlt->compute(permuted);
+        ok = m_factor.ldlt->info() == Eigen::Success;
+        m_factor_nonzeros = ok ? m_factor.ldlt->matrixL().nestedExpression().nonZeros() : 0;
+        break;
+      }
+      case FluidLinearSolver::sparse_lu:
+        m_factor.lu = std::make_unique<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>>();
+        m_factor.lu->analyzePattern(m_operator);
+        m_factor.lu->factorize(m_operator);
+        ok = m_factor.lu->info() == Eigen::Success;
+        m_factor_nonzeros = ok ? m_factor.lu->nnzL() + m_factor.lu->nnzU() : 0;
+        break;
+    }
+    if (!ok) throw SolverFailure("TaylorHoodFluid: factorisation of the step operator failed", m_time, m_step, 0.0);
+  }
+
+  void back_solve(const Vector& rhs, Vector& x) {
+    if (m_factor.empty()) factorise();
+    switch (m_par.solver) {
+      case FluidLinearSolver::ldlt_amd:
+      case FluidLinearSolver::ldlt_nested_dissection:
+        m_perm_work.noalias() = m_perm * rhs;
+        m_perm_work = m_factor.ldlt->solve(m_perm_work);
+        x.noalias() = m_perm.inverse() * m_perm_work;
+        break;
+      case FluidLinearSolver::sparse_lu: x = m_factor.lu->solve(rhs); break;
+    }
+  }
+
+  // r = b - K x with K the unregularised operator (A + eps on the free pressure diagonal).
+  void residual_of_exact(const Vector& b, const Vector& x, Vector& r) const {
+    r.noalias() = b - m_operator * x;
+    if (m_par.solver != FluidLinearSolver::sparse_lu || m_par.regularisation > 0) {
+      for (index_type p = m_nv; p < m_n; ++p)
+        if (m_constraint_of[static_cast<std::size_t>(p)] < 0) r[p] -= m_eps * x[p];
+    }
+  }
+
+  // Adds, into the velocity rows of out, the explicit terms of the balance:
+  //   - rho int phi . history  - rho int phi . (u* - w) . grad u*  + int phi . f(t).
+  template <bool Convection, bool History>
+  void add_explicit_terms(const Vector& u_star, const Vector& history, double t, Vector& out) const {
+    const double rho = m_par.density;
+    const bool force = static_cast<bool>(m_body_force);
+    const double wx = m_w.x(), wy = m_w.y();
+    std::array<double, 9> ux{}, uy{}, hx_{}, hy_{};
+    std::array<index_type, 9> node{};
+    for (int ej = 0; ej < m_ney; ++ej) {
+      const double hy = m_grid.height(ej), gy = 2.0 / hy;
+      for (int ei = 0; ei < m_nex; ++ei) {
+        const double hx = m_grid.width(ei), gx = 2.0 / hx;
+        const double jac = 0.25 * hx * hy;
+        for (int b = 0; b < 3; ++b) {
+          const index_type row = velocity_node(2 * ei, 2 * ej + b);
+          for (int a = 0; a < 3; ++a) {
+            const auto k = static_cast<std::size_t>(3 * b + a);
+            node[k] = row + a;
+            if constexpr (Convection) {
+              ux[k] = u_star[2 * node[k]];
+              uy[k] = u_star[2 * node[k] + 1];
+            }
+            if constexpr (History) {
+              hx_[k] = history[2 * node[k]];
+              hy_[k] = history[2 * node[k] + 1];
+            }
+          }
+        }
+        std::array<double, 9> rx{}, ry{};
+        for (int q = 0; q < detail::Q2Q1Tables::nq; ++q) {
+          const auto& n = m_tables.n[q];
+          double fx = 0, fy = 0;
+          if constexpr (History) {
+            double gxq = 0, gyq = 0;
+            for (std::size_t k = 0; k < 9; ++k) {
+              gxq += n[k] * hx_[k];
+              gyq += n[k] * hy_[k];
+            }
+            fx -= rho * gxq;
+            fy -= rho * gyq;
+          }
+          if constexpr (Convection) {
+            const auto& ds = m_tables.dn_ds[q];
+            const auto& dt = m_tables.dn_dt[q];
+            double u = 0, v = 0, uxs = 0, uxt = 0, uys = 0, uyt = 0;
+            for (std::size_t k = 0; k < 9; ++k) {
+              u += n[k] * ux[k];
+              v += n[k] * uy[k];
+              uxs += ds[k] * ux[k];
+              uxt += dt[k] * ux[k];
+              uys += ds[k] * uy[k];
+              uyt += dt[k] * uy[k];
+            }
+            const double cx = (u - wx) * gx, cy = (v - wy) * gy;
+            fx -= rho * (cx * uxs + cy * uxt);
+            fy -= rho * (cx * uys + cy * uyt);
+          }
+          if (force) {
+            const double s = m_tables.s[q], tt = m_tables.t[q];
+            const double xq = m_grid.x_lines()[static_cast<std::size_t>(ei)] + 0.5 * (s + 1.0) * hx + m_offset.x();
+            const double yq = m_grid.y_lines()[static_cast<std::size_t>(ej)] + 0.5 * (tt + 1.0) * hy + m_offset.y();
+            const Vector2 f = m_body_force(xq, yq, t);
+            fx += f.x();
+            fy += f.y();
+          }
+          const double wq = m_tables.weight[q] * jac;
+          fx *= wq;
+          fy *= wq;
+          for (std::size_t k = 0; k < 9; ++k) {
+            rx[k] += n[k] * fx;
+            ry[k] += n[k] * fy;
+          }
+        }
+        for (std::size_t k = 0; k < 9; ++k) {
+          out[2 * node[k]] += rx[k];
+          out[2 * node[k] + 1] += ry[k];
+        }
+      }
+    }
+  }
+
+  // Jacobian of N(u) = rho (u - w) . grad u at u:  rho phi_i [phi_j du_c/dx_d + delta_cd (u - w) . grad phi_j].
+  void convection_jacobian_triplets(const Vector& u, std::vector<Triplet>& out) const {
+    const double rho = m_par.density;
+    std::array<index_type, 18> vd{};
+    std::array<index_type, 4> pd{};
+    Eigen::Matrix<double, 18, 18> je;
+    for (int ej = 0; ej < m_ney; ++ej)
+      for (int ei = 0; ei < m_nex; ++ei) {
+        const double hx = m_grid.width(ei), hy = m_grid.height(ej);
+        const double jac = 0.25 * hx * hy, gx = 2.0 / hx, gy = 2.0 / hy;
+        element_dofs(ei, ej, vd, pd);
+        je.setZero();
+        for (int q = 0; q < detail::Q2Q1Tables::nq; ++q) {
+          const auto& n = m_tables.n[q];
+          Vector2 uq(0, 0);
+          Matrix2 g = Matrix2::Zero();
+          for (std::size_t k = 0; k < 9; ++k) {
+            const Vector2 uk(u[vd[2 * k]], u[vd[2 * k + 1]]);
+            uq += n[k] * uk;
+            g.col(0) += m_tables.dn_ds[q][k] * gx * uk;
+            g.col(1) += m_tables.dn_dt[q][k] * gy * uk;
+          }
+          const Vector2 c = uq - m_w;
+          const double wq = m_tables.weight[q] * jac * rho;
+          for (std::size_t i = 0; i < 9; ++i)
+            for (std::size_t j = 0; j < 9; ++j) {
+              const double adv = c.x() * m_tables.dn_ds[q][j] * gx + c.y() * m_tables.dn_dt[q][j] * gy;
+              const double base = wq * n[i];
+              for (int cc = 0; cc < 2; ++cc)
+                for (int d = 0; d < 2; ++d)
+                  je(static_cast<int>(2 * i) + cc, static_cast<int>(2 * j) + d) +=
+                      base * (n[j] * g(cc, d) + (cc == d ? adv : 0.0));
+            }
+        }
+        for (int r = 0; r < 18; ++r)
+          for (int c = 0; c < 18; ++c) out.emplace_back(static_cast<int>(vd[static_cast<std::size_t>(r)]), static_cast<int>(vd[static_cast<std::size_t>(c)]), je(r, c));
+      }
+  }
+
+  void locate(const Vector2& p, int& i, int& j, double& s, double& t) const {
+    const double xi = p.x() - m_offset.x(), eta = p.y() - m_offset.y();
+    i = m_grid.locate_x(xi);
+    j = m_grid.locate_y(eta);
+    if (i < 0 || j < 0 || !std::isfinite(xi) || !std::isfinite(eta)) {
+      std::ostringstream os;
+      os.precision(9);
+      os << "fluid point (" << p.x() << ", " << p.y() << ") m: must lie inside the grid [" << m_grid.x_min() + m_offset.x()
+         << ", " << m_grid.x_max() + m_offset.x() << "] x [" << m_grid.y_min() + m_offset.y() << ", "
+         << m_grid.y_max() + m_offset.y() << "] m (lab frame)";
+      throw InvalidParameter(os.str());
+    }
+    s = 2.0 * (xi - m_grid.x_lines()[static_cast<std::size_t>(i)]) / m_grid.width(i) - 1.0;
+    t = 2.0 * (eta - m_grid.y_lines()[static_cast<std::size_t>(j)]) / m_grid.height(j) - 1.0;
+  }
+
+  RectilinearGrid m_grid;
+  BoundaryConditions m_bcs;
+  TaylorHoodParameters m_par;
+  detail::Q2Q1Tables m_tables{};
+  int m_nex = 0, m_ney = 0, m_nvx = 0, m_nvy = 0, m_npx = 0;
+  index_type m_nv = 0, m_np = 0, m_n = 0;
+
+  std::vector<int> m_constraint_of;  // per dof: index into m_constraints, or -1
+  std::vector<Constraint> m_constraints;
+  Vector m_constraint_diagonal;
+  Vector m_constraint_values;
+
+  time::VelocityFormWeights m_weights{};
+  std::function<void(const time::VelocityFormWeights&, const Vector&, const Vector&, Vector&)> m_predict;
+  bool m_ready = false;
+  SparseMatrix m_operator;
+  SparseMatrix m_lift;
+  SparseMatrix m_viscous;
+  double m_pressure_scale = 1.0;
+  double m_max_diagonal = 1.0;
+  double m_eps = 0.0;
+  index_type m_factor_nonzeros = 0;
+  // Eigen's solvers are neither copyable nor movable: held by pointer; a copy of the
+  // fluid starts without a factor and refactorises on its first solve.
+  struct Factor {
+    std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>> ldlt;
+    std::unique_ptr<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>> lu;
+    Factor() = default;
+    Factor(const Factor&) {}
+    Factor& operator=(const Factor&) {
+      ldlt.reset();
+      lu.reset();
+      return *this;
+    }
+    Factor(Factor&&) noexcept = default;
+    Factor& operator=(Factor&&) noexcept = default;
+    ~Factor() = default;
+    [[nodiscard]] bool empty() const { return !ldlt && !lu; }
+  };
+  Factor m_factor;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> m_perm;
+
+  BodyForceFunction m_body_force{};
+  Vector2 m_w = Vector2::Zero();
+  Vector2 m_offset = Vector2::Zero();
+
+  Vector m_u, m_a, m_u_prev, m_a_hat, m_history, m_u_star, m_pressure;
+  Vector m_rhs, m_x, m_unit, m_refine_rhs, m_residual, m_correction, m_perm_work;
+  bool m_have_previous = false;
+  double m_t0 = 0.0, m_time = 0.0, m_t_n = 0.0;
+  std::size_t m_step = 0;
+};
+
+/// \brief The paper's fluid: Taylor–Hood Navier–Stokes with explicit convection.
+using TaylorHoodFluid = BasicTaylorHoodFluid<ConvectionMode::navier_stokes>;
+/// \brief The same element with convection switched off at compile time (Stokes).
+using StokesFluid = BasicTaylorHoodFluid<ConvectionMode::stokes>;
+
+}  // namespace ephyra::fluid
