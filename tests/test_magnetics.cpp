@@ -114,6 +114,15 @@ void test_body_couple_against_energy() {
     EPHYRA_CHECK_NEAR(vertical.stiffness, -b0 * (m.tangential * std::sin(theta) + m.normal * std::cos(theta)),
                       1e-12 * scale + 1e-12);
   }
+  // Hard-magnetic elastica (validation.md; Wang et al., JMPS 2020): uniform axial M in a field of
+  // magnitude B at angle phi gives the couple M B sin(phi - theta) on a section at angle theta.
+  for (const double phi : {0.3, pi / 2, 2.5}) {
+    for (const double theta : {-0.4, 0.0, 0.9, 3.0}) {
+      const BodyCouple axial = body_couple({40e3, 0.0}, theta, 15e-3 * Vector2(std::cos(phi), std::sin(phi)));
+      EPHYRA_CHECK_NEAR(axial.couple, 40e3 * 15e-3 * std::sin(phi - theta), 1e-12);
+      EPHYRA_CHECK_NEAR(axial.stiffness, -40e3 * 15e-3 * std::cos(phi - theta), 1e-12);
+    }
+  }
   // A tangentially magnetized beam along x in a field along y: couple M B turns it towards B.
   const BodyCouple simple = body_couple({1.0e3, 0.0}, 0.0, Vector2(0.0, 2.0e-3));
   EPHYRA_CHECK_NEAR(simple.couple, 2.0, 1e-15);
