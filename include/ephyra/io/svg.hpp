@@ -82,7 +82,7 @@ struct SeriesStyle {
 /// \brief A line plot written as a standalone SVG document.
 ///
 /// Series are copied (plots are small); NaN samples break a line into pieces. Axis
-/// ranges default to the data's, extended to the covering nice ticks; with
+/// ranges default to the data's with a 4 % margin, ticks are the nice values inside; with
 /// set_equal_aspect(true) one unit has the same length on both axes (circles stay round).
 class SvgPlot {
  public:
@@ -297,7 +297,7 @@ class SvgPlot {
       std::snprintf(buf, sizeof buf, "%.3g", v);
     }
     std::string s(buf);
-    if (s.find_first_not_of("-0.") == std::string::npos) s = "0";
+    if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // no "-0.0"
     return s;
   }
 
@@ -316,20 +316,30 @@ class SvgPlot {
   }
 
   [[nodiscard]] Layout layout() const {
+    // The left margin fits the widest y tick label: lay out once, measure, lay out again.
+    Layout first = layout_with_left(72);
+    std::size_t widest = 0;
+    for (double t : first.yticks) widest = std::max(widest, tick_label(t, first.ystep).size());
+    return layout_with_left(40 + 7.5 * static_cast<double>(widest));
+  }
+
+  [[nodiscard]] Layout layout_with_left(double left) const {
     Layout L{};
-    L.left = 72;
-    L.right = m_width - 20;
+    L.left = left;
+    L.right = m_width - 20 - (legend_width() > 0 ? legend_width() + 12 : 0.0);
     L.top = m_title.empty() ? 20 : 40;
     L.bottom = m_height - (m_xlabel.empty() ? 36 : 52);
     Range xr = m_xr.fixed ? m_xr : data_range(true);
     Range yr = m_yr.fixed ? m_yr : data_range(false);
-    auto cover = [](Range r) {
+    // Automatic ranges get a 4 % margin each side so curves do not run along the frame.
+    auto pad = [](Range r) {
       if (r.fixed) return r;
-      const auto t = nice_ticks(r.lo, r.hi);
-      return Range{t.front(), t.back(), false};
+      double span = r.hi - r.lo;
+      if (span <= 1e-12 * std::max(std::abs(r.lo), std::abs(r.hi))) span = r.lo == 0.0 ? 1.0 : 0.2 * std::abs(r.lo);
+      return Range{r.lo - 0.04 * span, r.hi + 0.04 * span, false};
     };
-    xr = cover(xr);
-    yr = cover(yr);
+    xr = pad(xr);
+    yr = pad(yr);
     if (m_equal_aspect) {
       // Widen the axis that has room to spare so px per unit matches.
       const double w = L.right - L.left, h = L.bottom - L.top;
@@ -343,7 +353,7 @@ class SvgPlot {
     L.y0 = yr.lo;
     L.y1 = yr.hi;
     auto inside = [](double lo, double hi, double& step) {
-      auto t = nice_ticks(lo, hi);
+      auto t = nice_ticks(lo, hi, 8);  // 8 over the padded range leaves about 5 to 7 inside
       step = t.size() > 1 ? t[1] - t[0] : 1.0;
       const double eps = 1e-9 * (hi - lo);
       std::vector<double> kept;
@@ -357,19 +367,29 @@ class SvgPlot {
     return L;
   }
 
-  void write_legend(std::ostream& os, const Layout& L) const {
-    std::size_t labelled = 0, longest = 0;
+  // Width of the legend box in px (0 when there is none): it sits right of the plot area,
+  // so it never hides a curve.
+  [[nodiscard]] double legend_width() const {
+    std::size_t longest = 0;
+    bool any = false;
     for (const auto& s : m_series) {
       if (!s.label.empty()) {
-        ++labelled;
+        any = true;
         longest = std::max(longest, s.label.size());
       }
     }
-    if (!m_legend || labelled == 0) return;
-    const double row = 18, w = 40 + 7.2 * static_cast<double>(longest), h = row * static_cast<double>(labelled) + 8;
-    const double x = L.right - w - 8, y = L.top + 8;
+    return (m_legend && any) ? 42 + 7.0 * static_cast<double>(longest) : 0.0;
+  }
+
+  void write_legend(std::ostream& os, const Layout& L) const {
+    const double w = legend_width();
+    if (w == 0.0) return;
+    std::size_t labelled = 0;
+    for (const auto& s : m_series) labelled += s.label.empty() ? 0 : 1;
+    const double row = 18, h = row * static_cast<double>(labelled) + 8;
+    const double x = L.right + 12, y = L.top;
     os << "  <g>\n    <rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"" << num(w) << "\" height=\""
-       << num(h) << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n";
+       << num(h) << "\" fill=\"white\" stroke=\"#999999\"/>\n";
     double yy = y + 4 + 0.5 * row;
     for (const auto& s : m_series) {
       if (s.label.empty()) continue;
