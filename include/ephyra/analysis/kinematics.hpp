@@ -288,8 +288,10 @@ inline Eigen::Index bracket(const Eigen::Ref<const Vector>& time, double t) {
 }
 
 /// \brief Self-locking (lappet closure, Sec. IV B, Fig. 11): whether the tip's distance to
-/// the symmetry axis (in a full domain: half the distance between the two tips) drops below
-/// `lock_distance`, when first, for how long, and the closest approach.
+/// the symmetry axis drops below `lock_distance`, when first, for how long (the samples
+/// joined linearly), and the closest approach. In a half domain pass |x_tip - x_axis|; in a
+/// full domain pass half the distance between the two lappet tips (the same number for a
+/// symmetric stroke), or the tip-to-tip distance with twice the threshold.
 [[nodiscard]] inline SelfLocking detect_self_locking(const Eigen::Ref<const Vector>& time,
                                                      const Eigen::Ref<const Vector>& tip_axis_distance,
                                                      double lock_distance) {
