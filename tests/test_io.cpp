@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -430,6 +431,37 @@ void test_vtu_bad_input(const fs::path& dir) {
   EPHYRA_CHECK_THROWS(io::PvdCollection(dir / "no_such_dir" / "x.pvd"), std::runtime_error);
 }
 
+// The encoder against the test vectors of RFC 4648, Sec. 10, and a large array (many
+// flushes of the encoder's buffer) against the independent decoder above.
+void test_base64() {
+  auto encode = [](std::string_view text) {
+    std::ostringstream os;
+    io::detail::Base64Encoder enc(os);
+    enc.put(text.data(), text.size());
+    enc.finish();
+    return os.str();
+  };
+  EPHYRA_CHECK(encode("") == "");
+  EPHYRA_CHECK(encode("f") == "Zg==");
+  EPHYRA_CHECK(encode("fo") == "Zm8=");
+  EPHYRA_CHECK(encode("foo") == "Zm9v");
+  EPHYRA_CHECK(encode("foob") == "Zm9vYg==");
+  EPHYRA_CHECK(encode("fooba") == "Zm9vYmE=");
+  EPHYRA_CHECK(encode("foobar") == "Zm9vYmFy");
+  std::vector<unsigned char> bytes(20000);
+  std::uint32_t state = 7;
+  for (auto& b : bytes) {
+    state = state * 1664525u + 1013904223u;
+    b = static_cast<unsigned char>(state >> 24);
+  }
+  std::ostringstream os;
+  io::detail::Base64Encoder enc(os);
+  enc.put(bytes.data(), bytes.size());
+  enc.finish();
+  EPHYRA_CHECK(os.str().size() == 4 * ((bytes.size() + 2) / 3));
+  EPHYRA_CHECK(base64_decode(os.str()) == bytes);
+}
+
 void test_pvd(const fs::path& dir) {
   const fs::path file = dir / "run.pvd";
   io::PvdCollection pvd(file);
@@ -464,31 +496,34 @@ void test_csv(const fs::path& dir) {
       {0.0, 1.0 / 3.0, -2.0 / 7.0},
       {0.1, 3.141592653589793, 1e-300},
       {0.30000000000000004, 4.9406564584124654e-324, -1.7976931348623157e308},
-      {1e22, -0.0, 123456789.12345679}};
+      {1e22, -0.0, 123456789.12345679},
+      {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 2.5e-17}};
   {
     io::CsvWriter csv(file, {"t", "y_body", "x_tip"});
     csv.write_comment("units: s, m, m");
     for (const auto& r : rows) csv.write_row(r);
     // rows are on disk before the writer is closed (as after an aborted run)
     const auto partial = io::read_csv(file);
-    EPHYRA_CHECK(partial.row_count() == 4);
+    EPHYRA_CHECK(partial.row_count() == 5);
     EPHYRA_CHECK_THROWS(csv.write_row({1.0, 2.0}), InvalidParameter);
     Eigen::Vector3d v(5.0, 6.0, 7.0);
     csv.write_row(v);
     csv.flush();
-    EPHYRA_CHECK(csv.row_count() == 5);
+    csv.write_row({std::nan(""), 0.0, 0.0});
+    EPHYRA_CHECK(csv.row_count() == 7);
   }
   const auto table = io::read_csv(file);
   EPHYRA_CHECK(table.columns == (std::vector<std::string>{"t", "y_body", "x_tip"}));
-  EPHYRA_CHECK(table.row_count() == 5);
-  bool exact = table.row_count() == 5;
+  EPHYRA_CHECK(table.row_count() == 7);
+  bool exact = table.row_count() == 7;
   for (std::size_t i = 0; exact && i < rows.size(); ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
       exact = exact && same_bits(table.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)), rows[i][j]);
     }
   }
   EPHYRA_CHECK(exact);
-  EPHYRA_CHECK(table.column("x_tip")(4) == 7.0);
+  EPHYRA_CHECK(table.column("x_tip")(5) == 7.0);
+  EPHYRA_CHECK(std::isnan(table.values(6, 0)));
   EPHYRA_CHECK_THROWS(table.column("missing"), InvalidParameter);
 
   // the reader skips comments and blank lines, accepts spaces and '+', rejects junk
@@ -655,6 +690,7 @@ int main() {
   test_vtu_round_trip(io::VtkEncoding::ascii, dir);
   test_mixed_cells_and_polyline(dir);
   test_vtu_bad_input(dir);
+  test_base64();
   test_pvd(dir);
   test_csv(dir);
   test_nice_ticks();
