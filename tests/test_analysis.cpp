@@ -320,6 +320,9 @@ void test_kinematics_bad_input() {
   ynan(2) = std::nan("");
   EPHYRA_CHECK_THROWS(analysis::cycle_kinematics(t, ynan, y, y), InvalidParameter);
   EPHYRA_CHECK_THROWS(analysis::interpolate_linear(t, y, 0.5), InvalidParameter);
+  EPHYRA_CHECK_THROWS(analysis::interpolate_linear(t, y3, 0.1), InvalidParameter);
+  EPHYRA_CHECK_THROWS(analysis::trajectory_area(t, y, y3, 0.0, 0.2), InvalidParameter);
+  EPHYRA_CHECK_THROWS(analysis::enclosed_area(y, y3), InvalidParameter);
   EPHYRA_CHECK_THROWS(analysis::detect_self_locking(t, y, -1.0), InvalidParameter);
   EPHYRA_CHECK_THROWS(analysis::detect_steady_state(std::vector<double>{1, 1, 1}, 0.0), InvalidParameter);
   // a history shorter than one cycle has no complete cycle (and is then floppy, not an error)

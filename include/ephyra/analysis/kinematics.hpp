@@ -156,10 +156,16 @@ inline Eigen::Index bracket(const Eigen::Ref<const Vector>& time, double t) {
 
 }  // namespace detail
 
-/// \brief Piecewise-linear interpolation of samples (time, values) at `t`; t must lie in
-/// [time(0), time(n-1)] (a relative slack of 1e-12 of the span is clamped to the ends).
+/// \brief Piecewise-linear interpolation of samples (time, values) at `t`; `time` must be
+/// strictly increasing (not re-checked here: O(log n) per call) and t in [time(0), time(n-1)]
+/// (a relative slack of 1e-12 of the span is clamped to the ends).
 [[nodiscard]] inline double interpolate_linear(const Eigen::Ref<const Vector>& time,
                                                const Eigen::Ref<const Vector>& values, double t) {
+  require_at_least("interpolation sample count", time.size(), 2);
+  if (values.size() != time.size()) {
+    throw InvalidParameter("interpolation values: " + std::to_string(values.size()) +
+                           " samples: must equal the number of times (" + std::to_string(time.size()) + ")");
+  }
   const Eigen::Index n = time.size();
   const double slack = 1e-12 * (time(n - 1) - time(0));
   if (!(t >= time(0) - slack && t <= time(n - 1) + slack)) {
@@ -194,6 +200,11 @@ inline Eigen::Index bracket(const Eigen::Ref<const Vector>& time, double t) {
 /// back to the start (exactly closed when the motion is periodic).
 [[nodiscard]] inline double trajectory_area(const Eigen::Ref<const Vector>& time, const Eigen::Ref<const Vector>& x,
                                             const Eigen::Ref<const Vector>& y, double t0, double t1) {
+  if (x.size() != time.size() || y.size() != time.size()) {
+    throw InvalidParameter("trajectory_area: x and y have " + std::to_string(x.size()) + " and " +
+                           std::to_string(y.size()) + " samples: must equal the number of times (" +
+                           std::to_string(time.size()) + ")");
+  }
   const double x0 = interpolate_linear(time, x, t0), y0 = interpolate_linear(time, y, t0);
   const double x1 = interpolate_linear(time, x, t1), y1 = interpolate_linear(time, y, t1);
   double twice = 0.0;
