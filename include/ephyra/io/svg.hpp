@@ -21,7 +21,7 @@
 #include <Eigen/Core>
 
 #include "ephyra/errors.hpp"
-#include "ephyra/io/vtk.hpp"  // detail::xml_escape
+#include "ephyra/io/detail/xml.hpp"
 #include "ephyra/types.hpp"
 
 namespace ephyra::io {

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "ephyra/errors.hpp"
+#include "ephyra/io/detail/xml.hpp"
 #include "ephyra/types.hpp"
 
 namespace ephyra::io {
@@ -130,23 +131,6 @@ inline IndexView transposed(IndexView v) {
   std::swap(v.rows, v.cols);
   std::swap(v.row_stride, v.col_stride);
   return v;
-}
-
-/// Escapes the five XML special characters for attribute values and text.
-inline std::string xml_escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
 }
 
 /// Shortest decimal text that reads back to the same double (std::to_chars, C++17).
