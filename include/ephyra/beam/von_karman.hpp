@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "ephyra/beam/corotational.hpp"  // detail::wrap_angle
 #include "ephyra/beam/detail/quadrature.hpp"
 #include "ephyra/beam/loads.hpp"
 #include "ephyra/beam/section.hpp"
@@ -31,18 +32,22 @@ struct VonKarmanBeamState {
   // Stress resultants carried from C_n, at the Gauss points of the 5-point rule.
   std::array<double, gauss_points> axial_force{};     ///< N = int sigma dA (N)
   std::array<double, gauss_points> bending_moment{};  ///< M = -int y sigma dA (N m)
-  std::array<double, gauss_points> material_angle{};  ///< tangent angle in C_n (rad)
+  /// Shape of C_n: its tangent angles at the nodes relative to its chord (rad), the end slopes
+  /// of the Hermite initial shape w0(x) of the increment.
+  std::array<double, 2> committed_slope{};
 };
 
 /// \brief Updated-Lagrangian von Karman beam element (slot 1 model; the paper's formulation).
 ///
 /// "Updated Lagrangian" here means: the reference configuration of an increment is the last
-/// converged one, C_n, set by commit(). Within an increment the element is straight along the
-/// chord of C_n, with local axes e_n (chord) and n_n; the incremental local displacements are
-/// u_i = e_n . (p_i - p_i^n), v_i = n_n . (p_i - p_i^n), phi_i = theta_i - theta_i^n (the
-/// incremental slope), interpolated linearly (u) and by Hermite cubics (v) over x in [0, L_n].
-/// The incremental Green strain of Eq. (2), eps0 = u' + v'^2/2 and kappa = v'', adds to the
-/// stress resultants carried from C_n at the Gauss points:
+/// converged one, C_n, set by commit(). The element's local axes are the chord e_n of C_n and
+/// its normal n_n; C_n itself is the Hermite curve w0(x) over x in [0, L_n] whose end slopes
+/// are the committed nodal tangents relative to that chord. The incremental local
+/// displacements u_i = e_n . (p_i - p_i^n), v_i = n_n . (p_i - p_i^n), phi_i = theta_i -
+/// theta_i^n (the incremental slope) are interpolated linearly (u) and by Hermite cubics (v).
+/// The Green strain of Eq. (2) of the total transverse shape w0 + v, taken relative to C_n,
+/// eps0 = u' + w0' v' + v'^2/2 and kappa = v'', adds to the stress resultants carried from
+/// C_n at the Gauss points:
 ///     N = N_n + EA eps0,   M = M_n + EI kappa,
 /// and the internal force and tangent are the first and second derivatives of
 /// int (N^2/2EA + M^2/2EI) dx (5-point Gauss, exact). commit() moves the reference to the
@@ -58,8 +63,8 @@ struct VonKarmanBeamState {
 /// increment), rho A L0/6 [2 1; 1 2] axially and rho A L0/420 [156 22L ...] transversely; no
 /// rotary inertia (Eq. 1 has only the centreline accelerations).
 ///
-/// Material angle for couples (Eq. 3, the couple works on the rotation dv/dx): theta at each
-/// Gauss point is its committed value plus the incremental slope v'(x).
+/// Material angle for couples (Eq. 3, the couple works on the rotation dv/dx): theta(x) =
+/// chord angle of C_n + w0'(x) + v'(x), linear in the dofs within an increment.
 class VonKarmanBeam {
  public:
   using scalar_type = double;
@@ -85,7 +90,6 @@ class VonKarmanBeam {
     st.committed_length = length;
     st.committed_angle = st.reference_angle;
     st.committed_direction = d / length;
-    st.material_angle.fill(st.reference_angle);
     return st;
   }
 
@@ -166,7 +170,7 @@ class VonKarmanBeam {
     for (int g = 0; g < Rule::size; ++g) {
       const Strain e = strain(st, dl, g);
       const double w = Rule::weights[g] * st.reference_length;
-      const double theta = st.material_angle[g] + e.slope;
+      const double theta = st.committed_angle + e.initial_slope + e.slope;
       const DistributedCouple m = couple(s_begin + Rule::points[g] * st.reference_length, theta);
       fl.noalias() += (w * m.couple) * e.b_slope;
       kl.noalias() -= (w * m.dcouple_dtheta) * e.b_slope * e.b_slope.transpose();
@@ -195,7 +199,6 @@ class VonKarmanBeam {
       const Strain e = strain(st, dl, g);
       st.axial_force[g] += EA * e.axial;
       st.bending_moment[g] += EI * e.curvature;
-      st.material_angle[g] += e.slope;
     }
     const Vector2 d(q(3) - q(0), q(4) - q(1));
     const Vector2& e0 = st.committed_direction;
@@ -203,6 +206,8 @@ class VonKarmanBeam {
     st.committed_length = d.norm();
     st.committed_direction = d / st.committed_length;
     st.committed_dofs = q;
+    for (int n = 0; n < 2; ++n)
+      st.committed_slope[n] = detail::wrap_angle(st.reference_angle + q(3 * n + 2) - st.committed_angle);
   }
 
  private:
@@ -210,7 +215,7 @@ class VonKarmanBeam {
   using Hermite = detail::Hermite;
 
   struct Strain {
-    double slope, axial, curvature;
+    double initial_slope, slope, axial, curvature;
     element_vector b_slope, b_axial, b_curvature;  // d(v')/dq_l, d(eps0)/dq_l, d(kappa)/dq_l
   };
 
@@ -246,10 +251,11 @@ class VonKarmanBeam {
         Hermite::dd4(xi) / L;
     element_vector b_u;
     b_u << -1.0 / L, 0, 0, 1.0 / L, 0, 0;
+    e.initial_slope = Hermite::d2(xi) * st.committed_slope[0] + Hermite::d4(xi) * st.committed_slope[1];
     e.slope = e.b_slope.dot(dl);
-    e.axial = b_u.dot(dl) + 0.5 * e.slope * e.slope;
+    e.axial = b_u.dot(dl) + e.initial_slope * e.slope + 0.5 * e.slope * e.slope;
     e.curvature = e.b_curvature.dot(dl);
-    e.b_axial = b_u + e.slope * e.b_slope;
+    e.b_axial = b_u + (e.initial_slope + e.slope) * e.b_slope;
     return e;
   }
 };
