@@ -21,14 +21,18 @@ struct NestedDissection {
   std::vector<int> new_index;  // new_index[old dof] = position in the elimination order
   int next = 0;
 
-  void number_node(int i, int j) {
-    const int node = j * nvx + i;
-    new_index[static_cast<std::size_t>(2 * node)] = next++;
-    new_index[static_cast<std::size_t>(2 * node + 1)] = next++;
-    if (i % 2 == 0 && j % 2 == 0) {
-      const auto p = static_cast<std::size_t>(n_velocity + (j / 2) * npx + i / 2);
-      new_index[p] = next++;
-    }
+  // Numbers a block of nodes: all velocity dofs first, then the block's pressure dofs
+  // (a pressure eliminated before the velocities it couples to would pivot on -eps).
+  void number_block(int i0, int i1, int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i) {
+        const int node = j * nvx + i;
+        new_index[static_cast<std::size_t>(2 * node)] = next++;
+        new_index[static_cast<std::size_t>(2 * node + 1)] = next++;
+      }
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i)
+        if (i % 2 == 0 && j % 2 == 0) new_index[static_cast<std::size_t>(n_velocity + (j / 2) * npx + i / 2)] = next++;
   }
 
   // Orders the node block [i0, i1) x [j0, j1).
@@ -37,8 +41,7 @@ struct NestedDissection {
     const int wj = j1 - j0;
     if (wi <= 0 || wj <= 0) return;
     if (wi * wj <= 64 || (wi < 5 && wj < 5)) {
-      for (int j = j0; j < j1; ++j)
-        for (int i = i0; i < i1; ++i) number_node(i, j);
+      number_block(i0, i1, j0, j1);
       return;
     }
     // Separator on an element-edge line (even node index) near the middle of the longer side.
@@ -47,25 +50,23 @@ struct NestedDissection {
       if (k % 2 != 0) ++k;
       if (k >= i1 - 1) k -= 2;
       if (k <= i0) {
-        for (int j = j0; j < j1; ++j)
-          for (int i = i0; i < i1; ++i) number_node(i, j);
+        number_block(i0, i1, j0, j1);
         return;
       }
       dissect(i0, k, j0, j1);
       dissect(k + 1, i1, j0, j1);
-      for (int j = j0; j < j1; ++j) number_node(k, j);
+      number_block(k, k + 1, j0, j1);
     } else {
       int k = j0 + wj / 2;
       if (k % 2 != 0) ++k;
       if (k >= j1 - 1) k -= 2;
       if (k <= j0) {
-        for (int j = j0; j < j1; ++j)
-          for (int i = i0; i < i1; ++i) number_node(i, j);
+        number_block(i0, i1, j0, j1);
         return;
       }
       dissect(i0, i1, j0, k);
       dissect(i0, i1, k + 1, j1);
-      for (int i = i0; i < i1; ++i) number_node(i, k);
+      number_block(i0, i1, k, k + 1);
     }
   }
 };
