@@ -30,7 +30,7 @@ struct VonKarmanBeamState {
   double committed_angle = 0;             ///< chord angle of C_n, continuous (rad)
   Vector2 committed_direction{1, 0};      ///< unit chord of C_n
   // Stress resultants carried from C_n, at the Gauss points of the 5-point rule.
-  std::array<double, gauss_points> axial_force{};     ///< N = int sigma dA (N)
+  double axial_force = 0;                             ///< N = int sigma dA, constant per element (N)
   std::array<double, gauss_points> bending_moment{};  ///< M = -int y sigma dA (N m)
   /// Shape of C_n: its tangent angles at the nodes relative to its chord (rad), the end slopes
   /// of the Hermite initial shape w0(x) of the increment.
@@ -47,10 +47,11 @@ struct VonKarmanBeamState {
 /// theta_i^n (the incremental slope) are interpolated linearly (u) and by Hermite cubics (v).
 /// The Green strain of Eq. (2) of the total transverse shape w0 + v, taken relative to C_n,
 /// eps0 = u' + w0' v' + v'^2/2 and kappa = v'', adds to the stress resultants carried from
-/// C_n at the Gauss points:
-///     N = N_n + EA eps0,   M = M_n + EI kappa,
+/// C_n (M at the Gauss points, N per element):
+///     N = N_n + EA mean(eps0),   M = M_n + EI kappa,
+/// the membrane strain averaged over the element against membrane locking (see membrane()),
 /// and the internal force and tangent are the first and second derivatives of
-/// int (N^2/2EA + M^2/2EI) dx (5-point Gauss, exact). commit() moves the reference to the
+/// L_n N^2/2EA + int M^2/2EI dx (5-point Gauss, exact for the polynomials involved). commit() moves the reference to the
 /// converged configuration and stores N, M and the material angle. Stresses are carried
 /// unchanged (resultants are frame-indifferent scalars; small strain, so Cauchy = PK2).
 ///
@@ -99,11 +100,12 @@ class VonKarmanBeam {
     element_vector fl = element_vector::Zero();
     const double L = st.committed_length;
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
+    const Membrane mem = membrane(st, dl);
+    fl.noalias() += (L * (st.axial_force + EA * mem.strain)) * mem.b_strain;
     for (int g = 0; g < Rule::size; ++g) {
       const Strain e = strain(st, dl, g);
-      const double N = st.axial_force[g] + EA * e.axial;
       const double M = st.bending_moment[g] + EI * e.curvature;
-      fl.noalias() += (Rule::weights[g] * L) * (N * e.b_axial + M * e.b_curvature);
+      fl.noalias() += (Rule::weights[g] * L * M) * e.b_curvature;
     }
     f.noalias() += to_global(st, fl);
   }
@@ -114,11 +116,12 @@ class VonKarmanBeam {
     element_matrix kl = element_matrix::Zero();
     const double L = st.committed_length;
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
+    const Membrane mem = membrane(st, dl);
+    const double N = st.axial_force + EA * mem.strain;
+    kl.noalias() += (L * EA) * mem.b_strain * mem.b_strain.transpose();
     for (int g = 0; g < Rule::size; ++g) {
       const Strain e = strain(st, dl, g);
-      const double N = st.axial_force[g] + EA * e.axial;
       const double w = Rule::weights[g] * L;
-      kl.noalias() += (w * EA) * e.b_axial * e.b_axial.transpose();
       kl.noalias() += (w * N) * e.b_slope * e.b_slope.transpose();
       kl.noalias() += (w * EI) * e.b_curvature * e.b_curvature.transpose();
     }
@@ -148,12 +151,12 @@ class VonKarmanBeam {
   [[nodiscard]] double strain_energy(const element_state& st, const element_vector& q) const {
     const element_vector dl = local_increment(st, q);
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
-    double energy = 0;
+    const double N = st.axial_force + EA * membrane(st, dl).strain;
+    double energy = st.committed_length * 0.5 * N * N / EA;
     for (int g = 0; g < Rule::size; ++g) {
       const Strain e = strain(st, dl, g);
-      const double N = st.axial_force[g] + EA * e.axial;
       const double M = st.bending_moment[g] + EI * e.curvature;
-      energy += Rule::weights[g] * st.committed_length * (0.5 * N * N / EA + 0.5 * M * M / EI);
+      energy += Rule::weights[g] * st.committed_length * 0.5 * M * M / EI;
     }
     return energy;
   }
@@ -195,11 +198,8 @@ class VonKarmanBeam {
   void commit(element_state& st, const element_vector& q) const {
     const element_vector dl = local_increment(st, q);
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
-    for (int g = 0; g < Rule::size; ++g) {
-      const Strain e = strain(st, dl, g);
-      st.axial_force[g] += EA * e.axial;
-      st.bending_moment[g] += EI * e.curvature;
-    }
+    st.axial_force += EA * membrane(st, dl).strain;
+    for (int g = 0; g < Rule::size; ++g) st.bending_moment[g] += EI * strain(st, dl, g).curvature;
     const Vector2 d(q(3) - q(0), q(4) - q(1));
     const Vector2& e0 = st.committed_direction;
     st.committed_angle += std::atan2(e0.x() * d.y() - e0.y() * d.x(), e0.dot(d));
@@ -218,6 +218,25 @@ class VonKarmanBeam {
     double initial_slope, slope, axial, curvature;
     element_vector b_slope, b_axial, b_curvature;  // d(v')/dq_l, d(eps0)/dq_l, d(kappa)/dq_l
   };
+
+  struct Membrane {
+    double strain;           // element mean of eps0
+    element_vector b_strain; // its derivative d/dq_l
+  };
+
+  // The membrane strain is averaged over the element (Crisfield vol. 1, Sec. 7.2, for the
+  // shallow arch): a linear u cannot balance the quartic v'^2/2 pointwise, and the pointwise
+  // strain locks the slender element (measured: tip deflection 3.6x too small at L/h = 1000,
+  // 40 elements, lambda = 1). The mean keeps N constant per element, as equilibrium demands.
+  static Membrane membrane(const element_state& st, const element_vector& dl) {
+    Membrane m{0.0, element_vector::Zero()};
+    for (int g = 0; g < Rule::size; ++g) {
+      const Strain e = strain(st, dl, g);
+      m.strain += Rule::weights[g] * e.axial;
+      m.b_strain.noalias() += Rule::weights[g] * e.b_axial;
+    }
+    return m;
+  }
 
   // T maps global increments to local ones: (u, v) = R (dx, dy) per node, phi = dtheta.
   static element_matrix rotation(const element_state& st) {
