@@ -3,12 +3,14 @@
 // 014607 (2023), Sec. V A, against hand evaluation and the paper's own statements.
 // ctest-labels: unit
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <vector>
 
 #include "check.hpp"
 #include "ephyra/analysis.hpp"
+#include "ephyra/io/csv.hpp"
 
 namespace {
 
@@ -173,7 +175,10 @@ void test_swept_area() {
   sx << 0, 1, 1, 0;
   sy << 0, 0, 1, 1;
   EPHYRA_CHECK_NEAR(analysis::enclosed_area(sx, sy), 1.0, 1e-15);
-  EPHYRA_CHECK_NEAR(analysis::enclosed_area(sx.reverse(), sy.reverse()), -1.0, 1e-15);
+  Vector rx(4), ry(4);  // the same square clockwise
+  rx << 0, 0, 1, 1;
+  ry << 0, 1, 1, 0;
+  EPHYRA_CHECK_NEAR(analysis::enclosed_area(rx, ry), -1.0, 1e-15);
 }
 
 // A geometric approach d_j = d_inf (1 - 0.64 * 0.5^j): by hand, the relative change
@@ -283,6 +288,41 @@ void test_self_locking() {
   const Vector zero = Vector::Zero(t.size());
   const auto k = analysis::analyse_swimming(t, (1e-3 * t.array()).matrix(), zero, zero, dist, StrokeCycle{});
   EPHYRA_CHECK(k.self_locking.locked);
+}
+
+// The analysis of a history file: written by io::CsvWriter, read back by io::read_csv,
+// it gives the same kinematics bit for bit (the CSV keeps every double exactly).
+void test_history_file() {
+  const StrokeCycle stroke;
+  const double T = stroke.period();
+  const Vector t = sample_times(T / 80, 0.3 * T / 80, 4 * T);
+  Vector y(t.size()), tx(t.size()), ty(t.size());
+  for (Eigen::Index i = 0; i < t.size(); ++i) {
+    y(i) = 1.1e-3 * t(i) + 1e-4 * std::sin(2 * pi * t(i) / T) / 3.0;
+    tx(i) = 0.8e-3 + 0.2e-3 * std::cos(2 * pi * t(i) / T);
+    ty(i) = -0.1e-3 * std::sin(2 * pi * t(i) / T);
+  }
+  const auto path = std::filesystem::current_path() / "test_analysis_history.csv";
+  {
+    io::CsvWriter csv(path, {"t", "y_body", "tip_x", "tip_y"});
+    csv.write_comment("synthetic history");
+    for (Eigen::Index i = 0; i < t.size(); ++i) csv.write_row({t(i), y(i), tx(i), ty(i)});
+  }
+  const auto table = io::read_csv(path);
+  const auto a = analysis::analyse_swimming(t, y, tx, ty, stroke);
+  const auto b = analysis::analyse_swimming(table.column("t"), table.column("y_body"), table.column("tip_x"),
+                                            table.column("tip_y"), stroke);
+  bool same = a.cycles.size() == 4 && b.cycles.size() == 4;
+  for (std::size_t c = 0; same && c < a.cycles.size(); ++c) {
+    same = a.cycles[c].displacement == b.cycles[c].displacement &&
+           a.cycles[c].signed_swept_area == b.cycles[c].signed_swept_area &&
+           a.cycles[c].glide_ratio == b.cycles[c].glide_ratio;
+  }
+  EPHYRA_CHECK(same);
+  // clockwise tip loop of semi-axes 0.2 mm x 0.1 mm: NAS near pi ab / (pi (0.5 mm)^2) = 0.08
+  EPHYRA_CHECK(a.cycles[1].signed_swept_area < 0);
+  EPHYRA_CHECK_NEAR(a.cycles[1].normalised_area_swept, 0.08, 0.08 * 2 * (2 * pi * pi / 3) / (80.0 * 80.0));
+  std::filesystem::remove(path);
 }
 
 void test_kinematics_bad_input() {
@@ -438,6 +478,7 @@ int main() {
   test_steady_state();
   test_sampling_alignment();
   test_self_locking();
+  test_history_file();
   test_kinematics_bad_input();
   test_nondimensional_reference();
   test_nondimensional_scaling();

@@ -203,7 +203,12 @@ inline std::vector<std::string_view> split_commas(std::string_view line) {
       const char* last = f.data() + f.size();
       if (!f.empty() && *first == '+') ++first;  // from_chars does not take a leading '+'
       const auto r = std::from_chars(first, last, value);
-      if (r.ec != std::errc() || r.ptr != last) fail("'" + std::string(f) + "' is not a number");
+      if (r.ec != std::errc() || r.ptr != last) {
+        // appended piecewise: `"'" + std::string(f)` trips GCC 12's false -Wrestrict (PR 105329)
+        std::string what(1, '\'');
+        what.append(f).append("' is not a number");
+        fail(what);
+      }
       data.push_back(value);
     }
   }

@@ -245,6 +245,17 @@ void write_data_array(std::ostream& os, VtkEncoding encoding, std::string_view v
 /// Points are 2D (z = 0 is written) or 3D. Data arrays have 1, 2 or 3 components;
 /// 2-component vectors are written as 3 (z = 0) so ParaView treats them as vectors.
 /// Every DataArray is Float64 (data), Int64 (connectivity, offsets) or UInt8 (types).
+///
+/// Typical frame of a run (grid nodes n x 2, Q2 cells n_cells x 9 in VTK order):
+/// \code
+///   io::VtuWriter frame;
+///   frame.set_points(nodes).set_cells(cells, io::VtkCellType::biquadratic_quad).set_time(t)
+///        .add_point_data("velocity", velocity)      // n x 2 (written as 3 components)
+///        .add_point_data("pressure", pressure);     // n
+///   const auto file = io::frame_file_name("fluid", k);
+///   frame.write(out_dir / file);
+///   pvd.add(t, out_dir / file);                      // io::PvdCollection pvd(out_dir / "fluid.pvd")
+/// \endcode
 class VtuWriter {
  public:
   /// \brief The nodes: n x 2, n x 3, 2 x n or 3 x n array of coordinates in m.
