@@ -1,0 +1,9 @@
+// Umbrella header of the coupling slot: immersed point sets (solved beam points and
+// prescribed obstacles), the influence-matrix cache, and the Lagrange-multiplier and
+// penalty fictitious-domain couplers (Pramanik et al. 2023, Sec. II D).
+#pragma once
+
+#include "ephyra/concepts/coupler.hpp"
+#include "ephyra/coupling/immersed_points.hpp"
+#include "ephyra/coupling/influence_cache.hpp"
+#include "ephyra/coupling/point_coupling.hpp"

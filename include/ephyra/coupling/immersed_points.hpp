@@ -1,0 +1,173 @@
+// Immersed point sets of the fictitious-domain coupling (Pramanik et al. 2023, Sec. II D):
+// the collocation points X_i where u_fluid(X_i) = V_i is imposed, each either SOLVED (on a
+// beam: X and V linear in two nodes' translations, V = G v) or PRESCRIBED (X(t), V(t) given).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ephyra/errors.hpp"
+#include "ephyra/types.hpp"
+
+namespace ephyra::coupling {
+
+/// \brief Position and velocity of a prescribed point at one time (lab frame, m and m/s).
+struct PointMotion {
+  Vector2 position = Vector2::Zero();
+  Vector2 velocity = Vector2::Zero();
+};
+
+/// \brief Motion of a prescribed point: (t, reference position) -> PointMotion at time t.
+using PrescribedMotion = std::function<PointMotion(double t, const Vector2& reference)>;
+
+/// \brief A body at rest: X = reference, V = 0 (a fixed obstacle or wall).
+inline PrescribedMotion at_rest() {
+  return [](double, const Vector2& reference) { return PointMotion{reference, Vector2::Zero()}; };
+}
+
+/// \brief Rigid translation at constant lab-frame velocity: X = reference + velocity (t - t0).
+inline PrescribedMotion translating(const Vector2& velocity, double t0 = 0.0) {
+  require_finite("translating.velocity.x", velocity.x(), "m/s");
+  require_finite("translating.velocity.y", velocity.y(), "m/s");
+  require_finite("translating.t0", t0, "s");
+  return [velocity, t0](double t, const Vector2& reference) {
+    return PointMotion{reference + (t - t0) * velocity, velocity};
+  };
+}
+
+/// \brief Whether a point's velocity is an unknown of the coupled step or given.
+enum class PointKind { solved, prescribed };
+
+/// \brief One collocation point. Solved points sit on a beam between nodes node_a and
+/// node_b at X = (1 - xi) x_a + xi x_b, so V = (1 - xi) v_a + xi v_b (node_a == node_b,
+/// xi = 0 for a point at a node); prescribed points follow their group's motion.
+struct ImmersedPoint {
+  PointKind kind = PointKind::prescribed;
+  std::size_t group = 0;          ///< the group this point was added with
+  Eigen::Index node_a = 0;        ///< solved: first beam node
+  Eigen::Index node_b = 0;        ///< solved: second beam node
+  double xi = 0.0;                ///< solved: weight of node_b, in [0, 1]
+  Vector2 reference = Vector2::Zero();  ///< prescribed: reference position passed to the motion
+};
+
+/// \brief An ordered set of immersed points in groups (one rigid body, one beam, ...).
+///
+/// The order of the points is the order of the multipliers: point i owns multiplier
+/// entries 2i (x) and 2i+1 (y) of the coupler's multiplier vector (N/m, force ON the fluid).
+class ImmersedPointSet {
+ public:
+  /// \brief Adds a group of prescribed points (reference positions, one motion for all);
+  /// returns the group index.
+  std::size_t add_prescribed(const std::vector<Vector2>& reference_positions, PrescribedMotion motion) {
+    if (!motion) throw InvalidParameter("immersed_points.motion: empty motion function");
+    require_at_least("immersed_points.prescribed_count", static_cast<long long>(reference_positions.size()), 1);
+    const std::size_t g = new_group(PointKind::prescribed, std::move(motion));
+    for (const Vector2& X : reference_positions) {
+      require_finite("immersed_points.reference.x", X.x(), "m");
+      require_finite("immersed_points.reference.y", X.y(), "m");
+      ImmersedPoint p;
+      p.kind = PointKind::prescribed;
+      p.group = g;
+      p.reference = X;
+      m_points.push_back(p);
+    }
+    m_groups[g].count = reference_positions.size();
+    return g;
+  }
+
+  /// \brief Adds a group of solved points at the beam nodes first, first + stride, ...,
+  /// up to and including `last` (always included); returns the group index.
+  std::size_t add_beam_nodes(Eigen::Index first, Eigen::Index last, Eigen::Index stride = 1) {
+    require_at_least("immersed_points.first_node", first, 0);
+    require_at_least("immersed_points.last_node", last, first);
+    require_at_least("immersed_points.stride", stride, 1);
+    const std::size_t g = new_group(PointKind::solved, {});
+    std::size_t count = 0;
+    for (Eigen::Index n = first;; n += stride) {
+      if (n > last) n = last;
+      ImmersedPoint p;
+      p.kind = PointKind::solved;
+      p.group = g;
+      p.node_a = p.node_b = n;
+      m_points.push_back(p);
+      ++count;
+      if (n == last) break;
+    }
+    m_groups[g].count = count;
+    return g;
+  }
+
+  /// \brief Adds one solved point between two beam nodes (X = (1 - xi) x_a + xi x_b) to
+  /// group `group` (a solved group from add_beam_nodes, or new_beam_group()).
+  void add_beam_point(std::size_t group, Eigen::Index node_a, Eigen::Index node_b, double xi) {
+    check_group(group);
+    if (m_groups[group].kind != PointKind::solved)
+      throw InvalidParameter("immersed_points.group = " + std::to_string(group) + ": must be a solved (beam) group");
+    require_at_least("immersed_points.node_a", node_a, 0);
+    require_at_least("immersed_points.node_b", node_b, 0);
+    require_in_range("immersed_points.xi", xi, 0.0, 1.0);
+    ImmersedPoint p;
+    p.kind = PointKind::solved;
+    p.group = group;
+    p.node_a = node_a;
+    p.node_b = node_b;
+    p.xi = xi;
+    m_points.push_back(p);
+    ++m_groups[group].count;
+  }
+
+  /// \brief An empty solved group, to be filled by add_beam_point.
+  std::size_t new_beam_group() { return new_group(PointKind::solved, {}); }
+
+  [[nodiscard]] std::size_t size() const { return m_points.size(); }
+  [[nodiscard]] std::size_t group_count() const { return m_groups.size(); }
+  [[nodiscard]] std::size_t group_size(std::size_t group) const { return m_groups[check_group(group)].count; }
+  [[nodiscard]] PointKind group_kind(std::size_t group) const { return m_groups[check_group(group)].kind; }
+  [[nodiscard]] const ImmersedPoint& point(std::size_t i) const { return m_points[i]; }
+  [[nodiscard]] const std::vector<ImmersedPoint>& points() const { return m_points; }
+  [[nodiscard]] bool has_solved_points() const {
+    for (const auto& p : m_points)
+      if (p.kind == PointKind::solved) return true;
+    return false;
+  }
+  /// \brief Motion of prescribed point i at time t (lab frame).
+  [[nodiscard]] PointMotion prescribed_motion(std::size_t i, double t) const {
+    const ImmersedPoint& p = m_points[i];
+    return m_groups[p.group].motion(t, p.reference);
+  }
+  /// \brief Largest beam node index referenced (-1 if none), for checking against a beam.
+  [[nodiscard]] Eigen::Index max_beam_node() const {
+    Eigen::Index n = -1;
+    for (const auto& p : m_points)
+      if (p.kind == PointKind::solved) n = std::max({n, p.node_a, p.node_b});
+    return n;
+  }
+
+ private:
+  struct Group {
+    PointKind kind;
+    PrescribedMotion motion;
+    std::size_t count = 0;
+  };
+  std::size_t new_group(PointKind kind, PrescribedMotion motion) {
+    m_groups.push_back(Group{kind, std::move(motion), 0});
+    return m_groups.size() - 1;
+  }
+  std::size_t check_group(std::size_t group) const {
+    if (group >= m_groups.size()) {
+      std::ostringstream os;
+      os << "immersed_points.group = " << group << ": must be < " << m_groups.size();
+      throw InvalidParameter(os.str());
+    }
+    return group;
+  }
+  std::vector<ImmersedPoint> m_points;
+  std::vector<Group> m_groups;
+};
+
+}  // namespace ephyra::coupling

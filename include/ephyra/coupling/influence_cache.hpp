@@ -1,0 +1,120 @@
+// Influence (capacitance) matrix cache of the fictitious-domain coupling: entries
+// (A^{-1})_{ij} of the constant fluid step operator A for the fluid velocity dofs that
+// immersed points have touched, one back-solve A^{-1} e_j per newly touched dof j.
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "ephyra/errors.hpp"
+#include "ephyra/types.hpp"
+
+namespace ephyra::coupling {
+
+/// \brief Lazily computed entries of A^{-1} among the touched fluid dofs.
+///
+/// Storage scheme. Dof j gets slot s(j) the first time a point's stencil touches it; the
+/// column A^{-1} e_j (one fluid back-solve) is then read at the rows of every dof touched
+/// so far, including j itself, and appended to a packed lower triangle:
+///     T(s_a, s_b) = (A^{-1})_{j_a j_b},  stored at max(s_a,s_b)(max+1)/2 + min(s_a,s_b).
+/// The rows of the new dof in the older columns are NOT re-solved: they follow from the
+/// symmetry (A^{-1})_{jk} = (A^{-1})_{kj} (A is symmetric), so the row set always equals
+/// the column set and is consistent without a user-given box. Memory is n(n+1)/2 doubles
+/// for n touched dofs, at most half of columns restricted to any candidate row box that
+/// contains the touched dofs (the box holds at least those n rows).
+///
+/// Growth: appending slot n costs n + 1 doubles in a std::vector; reserve() sizes it for
+/// an expected count so a warm step does not allocate. Once every element the points
+/// visit has been touched, a step touches no new dof and neither solves nor allocates.
+/// Dirichlet-constrained dofs (zero columns) get no slot and no storage (slot -1).
+class InfluenceCache {
+ public:
+  static constexpr int zero_slot = -1;  ///< a constrained dof: its entries are zero
+
+  /// \brief Forgets every column and sizes the dof map for a fluid of num_dofs dofs.
+  void reset(index_type num_dofs) {
+    require_at_least("influence_cache.num_dofs", num_dofs, 1);
+    m_slot.assign(static_cast<std::size_t>(num_dofs), untouched);
+    m_dofs.clear();
+    m_packed.clear();
+    m_solves = 0;
+    m_column.resize(num_dofs);
+  }
+
+  /// \brief Reserves storage for `columns` touched dofs (no allocation until exceeded).
+  void reserve(std::size_t columns) {
+    m_dofs.reserve(columns);
+    m_packed.reserve(columns * (columns + 1) / 2);
+  }
+
+  [[nodiscard]] bool ready() const { return !m_slot.empty(); }
+
+  /// \brief Slot of dof (computing its column if it is new): >= 0, or zero_slot.
+  template <class Fluid>
+  int touch(Fluid& fluid, index_type dof) {
+    if (dof < 0 || dof >= static_cast<index_type>(m_slot.size())) {
+      std::ostringstream os;
+      os << "influence_cache.dof = " << dof << ": must be in [0, " << m_slot.size() << ")";
+      throw InvalidParameter(os.str());
+    }
+    int& s = m_slot[static_cast<std::size_t>(dof)];
+    if (s != untouched) return s;
+    if constexpr (requires { { fluid.is_constrained(dof) } -> std::convertible_to<bool>; }) {
+      if (fluid.is_constrained(dof)) {
+        s = zero_slot;
+        return s;
+      }
+    }
+    fluid.solve_unit(dof, m_column);
+    ++m_solves;
+    const auto n = m_dofs.size();
+    for (std::size_t k = 0; k < n; ++k) m_packed.push_back(m_column[m_dofs[k]]);
+    m_packed.push_back(m_column[dof]);
+    m_dofs.push_back(dof);
+    s = static_cast<int>(n);
+    return s;
+  }
+
+  /// \brief (A^{-1})_{ij} for the dofs of slots a and b (zero if either is zero_slot).
+  [[nodiscard]] double operator()(int a, int b) const {
+    if (a < 0 || b < 0) return 0.0;
+    const auto hi = static_cast<std::size_t>(a > b ? a : b);
+    const auto lo = static_cast<std::size_t>(a > b ? b : a);
+    return m_packed[hi * (hi + 1) / 2 + lo];
+  }
+
+  /// \brief (A^{-1})_{ij} by fluid dof indices; both must have been touched.
+  [[nodiscard]] double entry(index_type i, index_type j) const {
+    const int a = m_slot.at(static_cast<std::size_t>(i)), b = m_slot.at(static_cast<std::size_t>(j));
+    if (a == untouched || b == untouched)
+      throw InvalidParameter("influence_cache.entry: dof not touched yet");
+    return (*this)(a, b);
+  }
+
+  /// \brief Number of stored columns (touched unconstrained dofs).
+  [[nodiscard]] std::size_t columns() const { return m_dofs.size(); }
+  /// \brief Fluid back-solves spent on columns since reset().
+  [[nodiscard]] std::size_t column_solves() const { return m_solves; }
+  /// \brief Fluid dof of slot s.
+  [[nodiscard]] index_type dof(int s) const { return m_dofs[static_cast<std::size_t>(s)]; }
+  /// \brief Bytes held (capacity of the packed triangle, the slot lists and the map).
+  [[nodiscard]] std::size_t bytes() const {
+    return m_packed.capacity() * sizeof(double) + m_dofs.capacity() * sizeof(index_type) +
+           m_slot.capacity() * sizeof(int) + static_cast<std::size_t>(m_column.size()) * sizeof(double);
+  }
+  /// \brief Bytes of the stored influence values alone (n (n + 1) / 2 doubles).
+  [[nodiscard]] std::size_t value_bytes() const { return m_packed.size() * sizeof(double); }
+
+ private:
+  static constexpr int untouched = std::numeric_limits<int>::min();
+  std::vector<int> m_slot;          // per fluid dof: slot, zero_slot or untouched
+  std::vector<index_type> m_dofs;   // per slot: fluid dof
+  std::vector<double> m_packed;     // lower triangle, row by row in slot order
+  std::size_t m_solves = 0;
+  Vector m_column;                  // one full back-solve
+};
+
+}  // namespace ephyra::coupling

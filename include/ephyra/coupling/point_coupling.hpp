@@ -1,0 +1,505 @@
+// Fictitious-domain coupling of an immersed point set to a fluid with a constant factorised
+// step operator (Pramanik et al. 2023, Sec. II D): u(X_i) = V_i by Lagrange multipliers, or
+// by a stiff penalty lambda = kappa (V - u(X)), with the fluid eliminated by a Schur complement.
+//
+// ---------------------------------------------------------------------------------------
+// The discrete problem of one step (P: interpolation at the points, 2 rows per point, the
+// velocity_stencil weights; lambda: force per unit depth ON the fluid, N/m, at the
+// integrator's force level like every other force):
+//     fluid       A x = b + P^T lambda                (A constant, factorised once)
+//     constraint  P x = V  (-lambda / kappa for the penalty)
+//     beam        r_b(v) + G^T lambda = 0             (velocity-form residual)
+// with V = G v for solved points (G: rows of node translations, interpolated between two
+// nodes) and V(t_{n+1}) for prescribed ones. With x0 = A^{-1} b (one back-solve) and the
+// influence matrix S = P A^{-1} P^T the fluid drops out: P x = P x0 + S lambda, and Newton
+// on (v, lambda) solves
+//     [ J_b   G^T      ] [dv     ]     [ r_b + G^T lambda                   ]
+//     [ G   -(S + c I) ] [dlambda] = - [ G v - P x0 - (S + c I) lambda      ],
+// c = 0 (multipliers) or 1/kappa (penalty), by the Schur complement on lambda:
+//     (G J_b^{-1} G^T + S + c I) dlambda = r_c - G J_b^{-1} r_1,  dv = -J_b^{-1}(r_1 + G^T dlambda),
+// 2 n_solved banded beam back-solves and one small dense LDL^T per iteration. Then
+// x = A^{-1}(b + P^T lambda) (second back-solve). A step costs two fluid back-solves plus
+// one per newly touched fluid dof (InfluenceCache), never a refactorisation.
+//
+// The Jacobian omits dP/dX (the motion of the points through the fluid field during the
+// iteration): that term is c_d grad u(X) G, c_d = beta dt / gamma, i.e. the velocity
+// change across the distance a point moves in one step. It is small against the identity
+// G whenever dt |grad u| << 1 (a CFL-like number), so Newton stays contractive with a
+// factor about c_d |grad u| (the iteration counts in test_coupling_beam show it); P and S
+// are nonetheless re-evaluated at every iterate's positions, so the converged step is the
+// exact discrete problem at the end-of-step positions, not a linearisation of it. Exact
+// dP/dX would need the stencil's spatial derivative, which the fluid slot does not expose.
+//
+// Multiplier-point rule (evidence: test_coupling_points, the "points per element" study).
+// Collocating u(X) = V at more points than the local Q2 velocity space can honour makes S
+// nearly singular and the multipliers oscillate from point to point while the drag stays
+// put. With points along a line, about one to two points per fluid element width keep S
+// well conditioned (relative smallest eigenvalue stays ~1e-3 or more) and lambda smooth;
+// four or more per element drive the smallest eigenvalue toward round-off and lambda
+// alternates in sign. For a beam with finer elements than the fluid, collocate every k-th
+// node (ImmersedPointSet::add_beam_nodes(first, last, k)) with k = ceil(2 h_beam_spacing ...)
+// chosen so that the point spacing is 0.5-1 fluid element width; the nodes between feel
+// the fluid only through the elastic beam (the forces are lumped at the collocated nodes).
+// ---------------------------------------------------------------------------------------
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ephyra/concepts/coupler.hpp"
+#include "ephyra/concepts/fluid.hpp"
+#include "ephyra/concepts/integrator.hpp"
+#include "ephyra/coupling/immersed_points.hpp"
+#include "ephyra/coupling/influence_cache.hpp"
+#include "ephyra/errors.hpp"
+#include "ephyra/time/velocity_form.hpp"
+#include "ephyra/types.hpp"
+
+namespace ephyra::coupling {
+
+/// \brief Options of the coupled Newton iteration.
+struct CouplingOptions {
+  /// Converged when the beam residual is <= tolerance x its force scale and the constraint
+  /// residual <= tolerance x the velocity scale (largest |V|, |P x0|, |G v|).
+  double tolerance = 1e-10;
+  int max_iterations = 30;
+  /// Influence columns to reserve at the first step (0: grow on demand).
+  std::size_t reserve_columns = 0;
+
+  void validate() const {
+    require_in_open_closed("coupling.tolerance", tolerance, 0.0, 1e-2);
+    require_at_least("coupling.max_iterations", max_iterations, 1);
+  }
+};
+
+/// \brief What one coupled step did.
+struct CouplingDiagnostics {
+  double time = 0;              ///< t_{n+1} (s)
+  std::size_t step = 0;         ///< coupled steps taken, this one included
+  int iterations = 0;           ///< Newton iterations (Schur solves)
+  double residual = 0;          ///< final relative Newton residual (max of beam and constraint parts)
+  double constraint_residual = 0;           ///< max |u(X_i) - V_i| after the final fluid solve (m/s)
+  double relative_constraint_residual = 0;  ///< the same over the velocity scale
+  double velocity_scale = 0;    ///< max(|V|, |P x0|) of the step (m/s)
+  std::size_t cached_columns = 0;  ///< influence columns held
+  std::size_t new_columns = 0;     ///< columns computed during this step
+  std::size_t cache_bytes = 0;     ///< memory of the influence cache
+  int fluid_solves = 0;            ///< back-solves of this step (2 + new_columns)
+  int beam_solves = 0;             ///< banded beam back-solves of this step
+};
+
+namespace detail {
+
+/// Stand-in for "no beam" in the shared step implementation.
+struct NoStructure {};
+
+/// The elimination shared by LagrangeMultiplierCoupling (compliance 0) and PenaltyCoupling
+/// (compliance 1/kappa). Holds the influence cache and the per-step workspace.
+class SchurPointCoupling {
+ public:
+  using scalar_type = double;
+  using options_type = CouplingOptions;
+  using diagnostics_type = CouplingDiagnostics;
+  using points_type = ImmersedPointSet;
+
+  /// \brief Coupled step of a fluid with prescribed points only (t_n -> t_n + dt).
+  template <concepts::fluid_model Fluid>
+  const CouplingDiagnostics& step(Fluid& fluid, const ImmersedPointSet& points, double t_n, double dt) {
+    if (points.has_solved_points())
+      throw InvalidParameter("coupling.step: the point set has solved (beam) points; pass the beam and integrator");
+    NoStructure none;
+    const time::VelocityFormWeights w{};
+    return step_impl<false>(fluid, none, w, points, t_n, dt);
+  }
+
+  /// \brief Coupled step of fluid + beam (+ prescribed points) by Newton on (v, lambda).
+  template <concepts::fluid_model Fluid, class Structure, concepts::integrator_model Integrator>
+    requires concepts::coupled_structure<Structure, Integrator>
+  const CouplingDiagnostics& step(Fluid& fluid, Structure& beam, const Integrator& integrator,
+                                  const ImmersedPointSet& points, double t_n, double dt) {
+    if (points.max_beam_node() >= static_cast<Eigen::Index>(beam.node_count())) {
+      std::ostringstream os;
+      os << "coupling.points: beam node " << points.max_beam_node() << " referenced: must be < " << beam.node_count();
+      throw InvalidParameter(os.str());
+    }
+    const time::VelocityFormWeights w = integrator.weights(dt);
+    beam.begin_step(integrator, w, t_n);
+    return step_impl<true>(fluid, beam, w, points, t_n, dt);
+  }
+
+  /// \brief Multipliers of the last step: force per unit depth ON the fluid (N/m) at
+  /// point i in entries 2i, 2i+1 (the fluid's force on the body is minus this).
+  [[nodiscard]] const Vector& multipliers() const { return m_lambda; }
+  /// \brief Sum of the multipliers of a group: total force on the fluid (N/m).
+  [[nodiscard]] Vector2 force_on_fluid(const ImmersedPointSet& points, std::size_t group) const {
+    Vector2 f(0, 0);
+    if (m_lambda.size() != 2 * static_cast<index_type>(points.size())) return f;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (points.point(i).group == group) f += m_lambda.segment<2>(2 * static_cast<index_type>(i));
+    return f;
+  }
+  /// \brief Hydrodynamic force on a group (N/m): minus force_on_fluid.
+  [[nodiscard]] Vector2 force_on_body(const ImmersedPointSet& points, std::size_t group) const {
+    return -force_on_fluid(points, group);
+  }
+  /// \brief Positions of the points at the end of the last step (2 per point).
+  [[nodiscard]] const Vector& point_positions() const { return m_position; }
+  /// \brief The influence matrix S = P A^{-1} P^T of the last iterate (2 rows per point).
+  [[nodiscard]] const Matrix& influence_matrix() const { return m_s; }
+  [[nodiscard]] const CouplingDiagnostics& diagnostics() const { return m_diag; }
+  [[nodiscard]] std::size_t cached_columns() const { return m_cache.columns(); }
+  [[nodiscard]] const InfluenceCache& influence_cache() const { return m_cache; }
+  /// \brief Reserves storage for this many influence columns (see InfluenceCache).
+  void reserve_influence(std::size_t columns) {
+    m_reserve = columns;
+    if (m_cache.ready()) m_cache.reserve(columns);
+  }
+  /// \brief Forgets the cached columns (needed after the fluid is set up again).
+  void reset_influence() { m_cache = InfluenceCache{}; }
+  [[nodiscard]] const CouplingOptions& options() const { return m_options; }
+  /// \brief 0 for multipliers, 1/kappa for the penalty (1/(Pa s)).
+  [[nodiscard]] double compliance() const { return m_compliance; }
+
+ protected:
+  SchurPointCoupling(const CouplingOptions& options, double compliance) : m_options(options), m_compliance(compliance) {
+    options.validate();
+    m_reserve = options.reserve_columns;
+  }
+
+ private:
+  template <class Fluid>
+  void prepare(const Fluid& fluid, const ImmersedPointSet& points, index_type beam_dofs) {
+    const auto np = static_cast<index_type>(points.size());
+    require_at_least("coupling.points.size", np, 1);
+    const index_type m = 2 * np;
+    if (!m_cache.ready()) {
+      m_cache.reset(fluid.num_dofs());
+      if (m_reserve > 0) m_cache.reserve(m_reserve);
+    }
+    if (m_lambda.size() != m) {
+      m_lambda.setZero(m);
+      m_dlambda.setZero(m);
+      m_rc.setZero(m);
+      m_target.setZero(m);
+      m_u0.setZero(m);
+      m_position.setZero(m);
+      m_s.setZero(m, m);
+      m_h.setZero(m, m);
+      m_ldlt = Eigen::LDLT<Matrix>(m);
+      m_stencil_dof.assign(static_cast<std::size_t>(np), {});
+      m_stencil_slot.assign(static_cast<std::size_t>(np), {});
+      m_stencil_weight.assign(static_cast<std::size_t>(np), {});
+    }
+    if (m_x0.size() != fluid.num_dofs()) {
+      m_x0.setZero(fluid.num_dofs());
+      m_x.setZero(fluid.num_dofs());
+    }
+    if (m_v.size() != beam_dofs || m_z.cols() != m) {
+      m_v.setZero(beam_dofs);
+      m_r1.setZero(beam_dofs);
+      m_y.setZero(beam_dofs);
+      m_dv.setZero(beam_dofs);
+      m_z.setZero(beam_dofs, m);
+    }
+  }
+
+  // Positions and target velocities of every point at the iterate v (solved) or t_{n+1}.
+  template <bool HasBeam, class Structure>
+  void update_points(const Structure& beam, const time::VelocityFormWeights& w, const ImmersedPointSet& points,
+                     double t_new) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ImmersedPoint& p = points.point(i);
+      const auto r = 2 * static_cast<index_type>(i);
+      if (p.kind == PointKind::prescribed) {
+        const PointMotion mo = points.prescribed_motion(i, t_new);
+        m_position.segment<2>(r) = mo.position;
+        m_target.segment<2>(r) = mo.velocity;
+      } else {
+        if constexpr (HasBeam) {
+          const Vector& d_hat = beam.predicted_configuration();
+          const index_type a = 3 * p.node_a, b = 3 * p.node_b;
+          for (int c = 0; c < 2; ++c) {
+            const double va = beam.is_constrained(a + c) ? 0.0 : m_v[a + c];
+            const double vb = beam.is_constrained(b + c) ? 0.0 : m_v[b + c];
+            const double xa = d_hat[a + c] + w.c_d * va, xb = d_hat[b + c] + w.c_d * vb;
+            m_position[r + c] = (1.0 - p.xi) * xa + p.xi * xb;
+            m_target[r + c] = (1.0 - p.xi) * va + p.xi * vb;
+          }
+        }
+      }
+    }
+  }
+
+  // Stencils at the current positions, their cache slots (new columns solved here), S and P x0.
+  template <class Fluid>
+  void update_fluid_operators(Fluid& fluid, const ImmersedPointSet& points) {
+    const auto np = points.size();
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto r = 2 * static_cast<index_type>(i);
+      const auto st = fluid.velocity_stencil(Vector2(m_position[r], m_position[r + 1]));
+      auto& dofs = m_stencil_dof[i];
+      auto& slots = m_stencil_slot[i];
+      auto& wts = m_stencil_weight[i];
+      for (std::size_t k = 0; k < 9; ++k) {
+        dofs[k] = st.dof_x[k];
+        dofs[9 + k] = st.dof_y[k];
+        wts[k] = st.weight[k];
+      }
+      for (std::size_t k = 0; k < 18; ++k) {
+        const std::size_t before = m_cache.columns();
+        slots[k] = m_cache.touch(fluid, dofs[k]);
+        if (m_cache.columns() != before) {
+          ++m_diag.new_columns;
+          ++m_diag.fluid_solves;
+        }
+      }
+      for (int c = 0; c < 2; ++c) {
+        double u = 0;
+        for (std::size_t k = 0; k < 9; ++k) u += wts[k] * m_x0[dofs[9 * static_cast<std::size_t>(c) + k]];
+        m_u0[r + c] = u;
+      }
+    }
+    for (std::size_t p = 0; p < np; ++p)
+      for (std::size_t q = 0; q <= p; ++q)
+        for (int c = 0; c < 2; ++c)
+          for (int e = 0; e < 2; ++e) {
+            double s = 0;
+            for (std::size_t a = 0; a < 9; ++a) {
+              const int sa = m_stencil_slot[p][9 * static_cast<std::size_t>(c) + a];
+              if (sa < 0) continue;
+              double row = 0;
+              for (std::size_t b = 0; b < 9; ++b)
+                row += m_stencil_weight[q][b] * m_cache(sa, m_stencil_slot[q][9 * static_cast<std::size_t>(e) + b]);
+              s += m_stencil_weight[p][a] * row;
+            }
+            const auto i = static_cast<index_type>(2 * p) + c, j = static_cast<index_type>(2 * q) + e;
+            m_s(i, j) = s;
+            m_s(j, i) = s;
+          }
+  }
+
+  // u(X_i) of a fluid vector through the cached stencils.
+  double interpolate(const Vector& x, std::size_t i, int c) const {
+    double u = 0;
+    for (std::size_t k = 0; k < 9; ++k)
+      u += m_stencil_weight[i][k] * x[m_stencil_dof[i][9 * static_cast<std::size_t>(c) + k]];
+    return u;
+  }
+
+  // G applied to / transposed onto beam dofs, for solved point i and component c: the two
+  // (node, weight) pairs; constrained beam dofs carry no weight.
+  template <class Structure>
+  void add_gt(const Structure& beam, const ImmersedPoint& p, int c, double value, Vector& out) const {
+    const index_type a = 3 * p.node_a + c, b = 3 * p.node_b + c;
+    if (!beam.is_constrained(a)) out[a] += (1.0 - p.xi) * value;
+    if (!beam.is_constrained(b)) out[b] += p.xi * value;
+  }
+  template <class Structure, class V>
+  double apply_g(const Structure& beam, const ImmersedPoint& p, int c, const V& v) const {
+    const index_type a = 3 * p.node_a + c, b = 3 * p.node_b + c;
+    double g = 0;
+    if (!beam.is_constrained(a)) g += (1.0 - p.xi) * v[a];
+    if (!beam.is_constrained(b)) g += p.xi * v[b];
+    return g;
+  }
+
+  template <bool HasBeam, class Fluid, class Structure>
+  const CouplingDiagnostics& step_impl(Fluid& fluid, Structure& beam, const time::VelocityFormWeights& w,
+                                       const ImmersedPointSet& points, double t_n, double dt) {
+    require_finite("coupling.t_n", t_n, "s");
+    require_positive("coupling.dt", dt, "s");
+    if constexpr (requires { { fluid.dt() } -> std::convertible_to<double>; }) {
+      if (std::abs(fluid.dt() - dt) > 1e-12 * dt) {
+        std::ostringstream os;
+        os << "coupling.dt = " << dt << " s: must equal the fluid's set-up step " << fluid.dt() << " s";
+        throw InvalidParameter(os.str());
+      }
+    }
+    index_type nb = 0;
+    if constexpr (HasBeam) nb = static_cast<index_type>(beam.dof_count());
+    prepare(fluid, points, nb);
+    const double t_new = t_n + dt;
+    const std::size_t step_number = m_step + 1;
+    m_diag = CouplingDiagnostics{};
+    m_diag.time = t_new;
+    m_diag.step = step_number;
+
+    Vector& b = fluid.begin_step(t_n);  // moves the grid: stencils below are at X_{n+1}
+    fluid.solve(b, m_x0);
+    ++m_diag.fluid_solves;
+    if constexpr (HasBeam) m_v = beam.velocity();
+    const index_type m = m_lambda.size();
+    const auto np = points.size();
+    double residual = std::numeric_limits<double>::infinity();
+    for (int it = 0;; ++it) {
+      if (HasBeam || it == 0) {  // prescribed points do not move during the iteration
+        update_points<HasBeam>(beam, w, points, t_new);
+        update_fluid_operators(fluid, points);
+      }
+      // constraint residual r_c = V - P x0 - (S + c I) lambda
+      m_rc.noalias() = m_target - m_u0;
+      m_rc.noalias() -= m_s * m_lambda;
+      m_rc -= m_compliance * m_lambda;
+      double vscale = std::max(m_target.lpNorm<Eigen::Infinity>(), m_u0.lpNorm<Eigen::Infinity>());
+      const double rc = m_rc.lpNorm<Eigen::Infinity>();
+      double rel_c = rc == 0.0 ? 0.0 : rc / std::max(vscale, std::numeric_limits<double>::min());
+      double rel_b = 0.0;
+      if constexpr (HasBeam) {
+        beam.evaluate(m_v, m_r1);
+        double force_scale = beam.residual_scale();
+        for (std::size_t i = 0; i < np; ++i) {
+          const ImmersedPoint& p = points.point(i);
+          if (p.kind != PointKind::solved) continue;
+          for (int c = 0; c < 2; ++c) {
+            const double l = m_lambda[2 * static_cast<index_type>(i) + c];
+            add_gt(beam, p, c, l, m_r1);
+            force_scale = std::max(force_scale, std::abs(l));
+          }
+        }
+        const double rb = m_r1.lpNorm<Eigen::Infinity>();
+        rel_b = rb == 0.0 ? 0.0 : rb / std::max(force_scale, std::numeric_limits<double>::min());
+      }
+      m_diag.velocity_scale = vscale;
+      residual = std::max(rel_b, rel_c);
+      m_diag.residual = residual;
+      m_diag.iterations = it;
+      if (!std::isfinite(residual))
+        throw SolverFailure("coupling Newton: non-finite residual", t_new, step_number, residual);
+      if (residual <= m_options.tolerance) break;
+      if (it == m_options.max_iterations)
+        throw SolverFailure("coupling Newton did not converge in " + std::to_string(m_options.max_iterations) +
+                                " iterations",
+                            t_new, step_number, residual);
+      // Schur complement H = G J^{-1} G^T + S + c I, right-hand side r_c - G J^{-1} r_1
+      m_h = m_s;
+      m_h.diagonal().array() += m_compliance;
+      m_dlambda = m_rc;
+      if constexpr (HasBeam) {
+        beam.factorize_jacobian();
+        m_y = m_r1;
+        beam.solve_jacobian(m_y);
+        ++m_diag.beam_solves;
+        m_z.setZero();
+        for (std::size_t i = 0; i < np; ++i) {
+          const ImmersedPoint& p = points.point(i);
+          if (p.kind != PointKind::solved) continue;
+          for (int c = 0; c < 2; ++c) {
+            const index_type k = 2 * static_cast<index_type>(i) + c;
+            auto zk = m_z.col(k);
+            const index_type a = 3 * p.node_a + c, bb = 3 * p.node_b + c;
+            if (!beam.is_constrained(a)) zk[a] += 1.0 - p.xi;
+            if (!beam.is_constrained(bb)) zk[bb] += p.xi;
+            m_dv = zk;
+            beam.solve_jacobian(m_dv);
+            zk = m_dv;
+            ++m_diag.beam_solves;
+          }
+        }
+        for (std::size_t i = 0; i < np; ++i) {
+          const ImmersedPoint& p = points.point(i);
+          if (p.kind != PointKind::solved) continue;
+          for (int c = 0; c < 2; ++c) {
+            const index_type r = 2 * static_cast<index_type>(i) + c;
+            m_dlambda[r] -= apply_g(beam, p, c, m_y);
+            for (index_type k = 0; k < m; ++k) m_h(r, k) += apply_g(beam, p, c, m_z.col(k));
+          }
+        }
+      }
+      // G Z is symmetric in exact arithmetic; LDLT reads the lower triangle
+      m_ldlt.compute(m_h);  // reads the lower triangle only
+      if (m_ldlt.info() != Eigen::Success)
+        throw SolverFailure("coupling: LDL^T of the Schur complement failed", t_new, step_number, residual);
+      m_rc = m_dlambda;
+      m_dlambda = m_ldlt.solve(m_rc);
+      if (!m_dlambda.allFinite())
+        throw SolverFailure("coupling: singular Schur complement (too many collocation points?)", t_new,
+                            step_number, residual);
+      m_lambda += m_dlambda;
+      if constexpr (HasBeam) {
+        // dv = -J^{-1}(r_1 + G^T dlambda) = -(y + Z dlambda)
+        m_dv.noalias() = m_z * m_dlambda;
+        m_dv += m_y;
+        m_v -= m_dv;
+      }
+    }
+
+    // second fluid back-solve with the converged forces
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto r = 2 * static_cast<index_type>(i);
+      fluid.add_point_force(Vector2(m_position[r], m_position[r + 1]), Vector2(m_lambda[r], m_lambda[r + 1]), b);
+    }
+    fluid.solve(b, m_x);
+    ++m_diag.fluid_solves;
+    double worst = 0;
+    for (std::size_t i = 0; i < np; ++i)
+      for (int c = 0; c < 2; ++c) {
+        const auto r = 2 * static_cast<index_type>(i) + c;
+        // penalty: the constraint is u = V - lambda/kappa by design; report u - V itself
+        worst = std::max(worst, std::abs(interpolate(m_x, i, c) - m_target[r]));
+      }
+    m_diag.constraint_residual = worst;
+    m_diag.relative_constraint_residual =
+        worst == 0.0 ? 0.0 : worst / std::max(m_diag.velocity_scale, std::numeric_limits<double>::min());
+    fluid.complete_step(m_x);
+    if constexpr (HasBeam) beam.commit_step(m_v);
+    m_diag.cached_columns = m_cache.columns();
+    m_diag.cache_bytes = m_cache.bytes();
+    m_step = step_number;
+    return m_diag;
+  }
+
+  CouplingOptions m_options;
+  double m_compliance = 0;
+  std::size_t m_reserve = 0;
+  std::size_t m_step = 0;
+  InfluenceCache m_cache;
+  CouplingDiagnostics m_diag{};
+  Vector m_lambda, m_dlambda, m_rc, m_target, m_u0, m_position;
+  Vector m_x0, m_x;
+  Vector m_v, m_r1, m_y, m_dv;
+  Matrix m_s, m_h, m_z;
+  Eigen::LDLT<Matrix> m_ldlt;
+  std::vector<std::array<index_type, 18>> m_stencil_dof;
+  std::vector<std::array<int, 18>> m_stencil_slot;
+  std::vector<std::array<double, 9>> m_stencil_weight;
+};
+
+}  // namespace detail
+
+/// \brief Fictitious-domain coupling by Lagrange multipliers: u(X_i) = V_i exactly (to the
+/// Newton tolerance) at every immersed point; lambda_i is the point force on the fluid.
+class LagrangeMultiplierCoupling : public detail::SchurPointCoupling {
+ public:
+  explicit LagrangeMultiplierCoupling(const CouplingOptions& options = {}) : SchurPointCoupling(options, 0.0) {}
+  [[nodiscard]] static constexpr std::string_view name() { return "LagrangeMultiplierCoupling"; }
+};
+
+/// \brief Parameters of the penalty coupling: the feedback force lambda = kappa (V - u(X)).
+struct PenaltyParameters {
+  double stiffness = 1e3;  ///< kappa, force per unit depth per velocity (N s/m^2 = Pa s)
+  void validate() const { require_positive("penalty.stiffness", stiffness, "Pa s"); }
+};
+
+/// \brief Stiff feedback-force coupling lambda = kappa (V - u(X)): the multiplier
+/// elimination with -S replaced by -(S + I/kappa); tends to LagrangeMultiplierCoupling as
+/// kappa -> infinity, with a slip |u - V| = |lambda| / kappa.
+class PenaltyCoupling : public detail::SchurPointCoupling {
+ public:
+  explicit PenaltyCoupling(const PenaltyParameters& p = {}, const CouplingOptions& options = {})
+      : SchurPointCoupling(options, (p.validate(), 1.0 / p.stiffness)), m_parameters(p) {}
+  [[nodiscard]] static constexpr std::string_view name() { return "PenaltyCoupling"; }
+  [[nodiscard]] const PenaltyParameters& parameters() const { return m_parameters; }
+
+ private:
+  PenaltyParameters m_parameters;
+};
+
+}  // namespace ephyra::coupling
