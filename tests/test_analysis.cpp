@@ -200,13 +200,18 @@ void test_steady_state() {
   const StrokeCycle stroke;
   const double T = stroke.period();
   const Vector t = sample_times(T / 50, 0.0, 12 * T);
-  Vector y(t.size());
-  for (Eigen::Index i = 0; i < t.size(); ++i) {
-    const int c = std::min(11, static_cast<int>(std::floor(t(i) / T + 1e-9)));
-    double base = 0;
-    for (int j = 0; j < c; ++j) base += d[static_cast<std::size_t>(j)];
-    y(i) = base + d[static_cast<std::size_t>(c)] * (t(i) / T - c);
-  }
+  auto history = [&](const std::vector<double>& per_cycle) {
+    Vector y(t.size());
+    const int last = static_cast<int>(per_cycle.size()) - 1;
+    for (Eigen::Index i = 0; i < t.size(); ++i) {
+      const int c = std::min(last, static_cast<int>(std::floor(t(i) / T + 1e-9)));
+      double base = 0;
+      for (int j = 0; j < c; ++j) base += per_cycle[static_cast<std::size_t>(j)];
+      y(i) = base + per_cycle[static_cast<std::size_t>(c)] * (t(i) / T - c);
+    }
+    return y;
+  };
+  const Vector y = history(d);
   const Vector zero = Vector::Zero(t.size());
   const auto k = analysis::analyse_swimming(t, y, zero, zero, stroke);
   EPHYRA_CHECK(k.steady.found && k.steady.first_cycle == 6 && !k.floppy);
@@ -217,6 +222,11 @@ void test_steady_state() {
   const std::vector<double> alternating = {3e-4, 1e-4, 3e-4, 1e-4, 3e-4, 1e-4, 3e-4, 1e-4};
   const auto f = analysis::detect_steady_state(alternating);
   EPHYRA_CHECK(!f.found && f.first_cycle == -1 && std::isnan(f.mean_displacement));
+  std::vector<double> alternating12;
+  for (int j = 0; j < 12; ++j) alternating12.push_back(j % 2 == 0 ? 3e-4 : 1e-4);
+  const auto fk = analysis::analyse_swimming(t, history(alternating12), zero, zero, stroke);
+  EPHYRA_CHECK(fk.cycles.size() == 12 && fk.floppy && !fk.steady.found && std::isnan(fk.steady_speed));
+  EPHYRA_CHECK_REL(fk.cycles[0].normalised_speed, 3e-4 / T / 2.07e-3, 1e-9);  // first-cycle C still reported
   const std::vector<double> dying = {5e-4, 2e-4, 8e-5, 3e-5, 1e-5, 4e-6};
   EPHYRA_CHECK(!analysis::detect_steady_state(dying).found);
   // two matching cycles at the end are not enough with min_cycles = 3
