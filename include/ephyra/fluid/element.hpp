@@ -71,9 +71,22 @@ struct Q2Q1Tables {
   std::array<std::array<double, 9>, nq> dn_ds{};  // dN_k / d xi
   std::array<std::array<double, 9>, nq> dn_dt{};  // dN_k / d eta
   std::array<std::array<double, 4>, nq> l{};     // L_m (pressure)
+  // 1D factors of the tensor-product rule (sum factorisation)
+  double s1[3]{};     // Gauss points
+  double w1[3]{};     // Gauss weights
+  double n1[3][3]{};  // n1[q][a] = N_a(s_q)
+  double d1[3][3]{};  // d1[q][a] = N_a'(s_q)
 
   Q2Q1Tables() {
     const GaussRule g = gauss_rule(3);
+    for (int q = 0; q < 3; ++q) {
+      s1[q] = g.point[static_cast<std::size_t>(q)];
+      w1[q] = g.weight[static_cast<std::size_t>(q)];
+      for (int a = 0; a < 3; ++a) {
+        n1[q][a] = quadratic(a, s1[q]);
+        d1[q][a] = quadratic_derivative(a, s1[q]);
+      }
+    }
     for (int qb = 0; qb < 3; ++qb) {
       for (int qa = 0; qa < 3; ++qa) {
         const int q = 3 * qb + qa;

@@ -50,6 +50,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
+#include <ctime>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -109,6 +110,9 @@ struct TaylorHoodParameters {
   /// Reorder so that no pressure pivot of LDL^T is the bare -eps (see
   /// detail::defer_pressure_pivots); off only to measure what it buys.
   bool defer_pressure_pivots = true;
+  /// Scale the pressure unknowns so the divergence block matches the velocity block
+  /// (max |s D_ij| = max A_ii); off only to measure what it buys.
+  bool scale_pressure = true;
 
   void validate() const {
     require_positive("fluid.density", density, "kg/m^3");
@@ -207,10 +211,22 @@ class BasicTaylorHoodFluid {
     m_predict = [integrator](const time::VelocityFormWeights& w, const Vector& v, const Vector& a, Vector& a_hat) {
       integrator.predict_first_order(w, v, a, a_hat);
     };
+    const std::clock_t c0 = std::clock();
     assemble_step_operator();
+    const std::clock_t c1 = std::clock();
     factorise();
+    const std::clock_t c2 = std::clock();
+    m_timings.assembly = static_cast<double>(c1 - c0) / CLOCKS_PER_SEC;
+    m_timings.factorisation = static_cast<double>(c2 - c1) / CLOCKS_PER_SEC;
     m_ready = true;
   }
+
+  /// \brief Processor seconds (std::clock; the work is single-threaded) of the last setup.
+  struct SetupTimings {
+    double assembly = 0;
+    double factorisation = 0;
+  };
+  [[nodiscard]] const SetupTimings& setup_timings() const { return m_timings; }
 
   /// \brief Sets the body force per unit volume (N/m^3), evaluated at the force level.
   void set_body_force(BodyForceFunction f) { m_body_force = std::move(f); }
@@ -713,7 +729,7 @@ class BasicTaylorHoodFluid {
     trip.reserve(static_cast<std::size_t>(m_nex) * static_cast<std::size_t>(m_ney) * 468);
     double max_diag = 0, max_div = 0;
     element_triplets(m_weights.mass_factor(), m_weights.damping_factor(), trip, max_diag, max_div);
-    m_pressure_scale = max_diag / max_div;
+    m_pressure_scale = m_par.scale_pressure ? max_diag / max_div : 1.0;
     m_max_diagonal = max_diag;
     m_eps = m_par.regularisation * max_diag;
     const auto nc = static_cast<index_type>(m_constraints.size());
@@ -823,82 +839,103 @@ class BasicTaylorHoodFluid {
 
   // Adds, into the velocity rows of out, the explicit terms of the balance:
   //   - rho int phi . history  - rho int phi . (u* - w) . grad u*  + int phi . f(t).
+  // Sum-factorised over the tensor-product element (the 3 x 3 Gauss points are a
+  // product of 1D rules): field values and gradients at the points, and the test-
+  // function sums, are two 1D contractions each instead of one 9 x 9 product.
   template <bool Convection, bool History>
   void add_explicit_terms(const Vector& u_star, const Vector& history, double t, Vector& out) const {
     const double rho = m_par.density;
     const bool force = static_cast<bool>(m_body_force);
     const double wx = m_w.x(), wy = m_w.y();
-    std::array<double, 9> ux{}, uy{}, hx_{}, hy_{};
-    std::array<index_type, 9> node{};
+    const auto& n1 = m_tables.n1;  // n1[q][a] = N_a(s_q)
+    const auto& d1 = m_tables.d1;  // d1[q][a] = N_a'(s_q)
+    const auto& w1 = m_tables.w1;
+    double ux[3][3], uy[3][3], gx_[3][3], gy_[3][3];  // [b][a]
+    double fx[3][3], fy[3][3];                        // [r][q] at Gauss point (s_q, t_r)
     for (int ej = 0; ej < m_ney; ++ej) {
       const double hy = m_grid.height(ej), gy = 2.0 / hy;
       for (int ei = 0; ei < m_nex; ++ei) {
         const double hx = m_grid.width(ei), gx = 2.0 / hx;
         const double jac = 0.25 * hx * hy;
-        for (int b = 0; b < 3; ++b) {
-          const index_type row = velocity_node(2 * ei, 2 * ej + b);
+        const index_type base = velocity_node(2 * ei, 2 * ej);
+        for (int b = 0; b < 3; ++b)
           for (int a = 0; a < 3; ++a) {
-            const auto k = static_cast<std::size_t>(3 * b + a);
-            node[k] = row + a;
+            const index_type k = 2 * (base + static_cast<index_type>(b) * m_nvx + a);
             if constexpr (Convection) {
-              ux[k] = u_star[2 * node[k]];
-              uy[k] = u_star[2 * node[k] + 1];
+              ux[b][a] = u_star[k];
+              uy[b][a] = u_star[k + 1];
             }
             if constexpr (History) {
-              hx_[k] = history[2 * node[k]];
-              hy_[k] = history[2 * node[k] + 1];
+              gx_[b][a] = history[k];
+              gy_[b][a] = history[k + 1];
             }
           }
-        }
-        std::array<double, 9> rx{}, ry{};
-        for (int q = 0; q < detail::Q2Q1Tables::nq; ++q) {
-          const auto& n = m_tables.n[q];
-          double fx = 0, fy = 0;
-          if constexpr (History) {
-            double gxq = 0, gyq = 0;
-            for (std::size_t k = 0; k < 9; ++k) {
-              gxq += n[k] * hx_[k];
-              gyq += n[k] * hy_[k];
+        for (int r = 0; r < 3; ++r)
+          for (int q = 0; q < 3; ++q) fx[r][q] = fy[r][q] = 0.0;
+        if constexpr (History) {
+          double tx[3][3], ty[3][3];  // [b][q]
+          for (int b = 0; b < 3; ++b)
+            for (int q = 0; q < 3; ++q) {
+              tx[b][q] = n1[q][0] * gx_[b][0] + n1[q][1] * gx_[b][1] + n1[q][2] * gx_[b][2];
+              ty[b][q] = n1[q][0] * gy_[b][0] + n1[q][1] * gy_[b][1] + n1[q][2] * gy_[b][2];
             }
-            fx -= rho * gxq;
-            fy -= rho * gyq;
-          }
-          if constexpr (Convection) {
-            const auto& ds = m_tables.dn_ds[q];
-            const auto& dt = m_tables.dn_dt[q];
-            double u = 0, v = 0, uxs = 0, uxt = 0, uys = 0, uyt = 0;
-            for (std::size_t k = 0; k < 9; ++k) {
-              u += n[k] * ux[k];
-              v += n[k] * uy[k];
-              uxs += ds[k] * ux[k];
-              uxt += dt[k] * ux[k];
-              uys += ds[k] * uy[k];
-              uyt += dt[k] * uy[k];
+          for (int r = 0; r < 3; ++r)
+            for (int q = 0; q < 3; ++q) {
+              fx[r][q] -= rho * (n1[r][0] * tx[0][q] + n1[r][1] * tx[1][q] + n1[r][2] * tx[2][q]);
+              fy[r][q] -= rho * (n1[r][0] * ty[0][q] + n1[r][1] * ty[1][q] + n1[r][2] * ty[2][q]);
             }
-            const double cx = (u - wx) * gx, cy = (v - wy) * gy;
-            fx -= rho * (cx * uxs + cy * uxt);
-            fy -= rho * (cx * uys + cy * uyt);
-          }
-          if (force) {
-            const double s = m_tables.s[q], tt = m_tables.t[q];
-            const double xq = m_grid.x_lines()[static_cast<std::size_t>(ei)] + 0.5 * (s + 1.0) * hx + m_offset.x();
-            const double yq = m_grid.y_lines()[static_cast<std::size_t>(ej)] + 0.5 * (tt + 1.0) * hy + m_offset.y();
-            const Vector2 f = m_body_force(xq, yq, t);
-            fx += f.x();
-            fy += f.y();
-          }
-          const double wq = m_tables.weight[q] * jac;
-          fx *= wq;
-          fy *= wq;
-          for (std::size_t k = 0; k < 9; ++k) {
-            rx[k] += n[k] * fx;
-            ry[k] += n[k] * fy;
-          }
         }
-        for (std::size_t k = 0; k < 9; ++k) {
-          out[2 * node[k]] += rx[k];
-          out[2 * node[k] + 1] += ry[k];
+        if constexpr (Convection) {
+          double t0x[3][3], t1x[3][3], t0y[3][3], t1y[3][3];  // [b][q]: value / d/ds along x
+          for (int b = 0; b < 3; ++b)
+            for (int q = 0; q < 3; ++q) {
+              t0x[b][q] = n1[q][0] * ux[b][0] + n1[q][1] * ux[b][1] + n1[q][2] * ux[b][2];
+              t1x[b][q] = d1[q][0] * ux[b][0] + d1[q][1] * ux[b][1] + d1[q][2] * ux[b][2];
+              t0y[b][q] = n1[q][0] * uy[b][0] + n1[q][1] * uy[b][1] + n1[q][2] * uy[b][2];
+              t1y[b][q] = d1[q][0] * uy[b][0] + d1[q][1] * uy[b][1] + d1[q][2] * uy[b][2];
+            }
+          for (int r = 0; r < 3; ++r)
+            for (int q = 0; q < 3; ++q) {
+              const double u = n1[r][0] * t0x[0][q] + n1[r][1] * t0x[1][q] + n1[r][2] * t0x[2][q];
+              const double v = n1[r][0] * t0y[0][q] + n1[r][1] * t0y[1][q] + n1[r][2] * t0y[2][q];
+              const double u_s = n1[r][0] * t1x[0][q] + n1[r][1] * t1x[1][q] + n1[r][2] * t1x[2][q];
+              const double v_s = n1[r][0] * t1y[0][q] + n1[r][1] * t1y[1][q] + n1[r][2] * t1y[2][q];
+              const double u_t = d1[r][0] * t0x[0][q] + d1[r][1] * t0x[1][q] + d1[r][2] * t0x[2][q];
+              const double v_t = d1[r][0] * t0y[0][q] + d1[r][1] * t0y[1][q] + d1[r][2] * t0y[2][q];
+              const double cx = (u - wx) * gx, cy = (v - wy) * gy;
+              fx[r][q] -= rho * (cx * u_s + cy * u_t);
+              fy[r][q] -= rho * (cx * v_s + cy * v_t);
+            }
         }
+        if (force) {
+          for (int r = 0; r < 3; ++r)
+            for (int q = 0; q < 3; ++q) {
+              const double xq = m_grid.x_lines()[static_cast<std::size_t>(ei)] + 0.5 * (m_tables.s1[q] + 1.0) * hx + m_offset.x();
+              const double yq = m_grid.y_lines()[static_cast<std::size_t>(ej)] + 0.5 * (m_tables.s1[r] + 1.0) * hy + m_offset.y();
+              const Vector2 f = m_body_force(xq, yq, t);
+              fx[r][q] += f.x();
+              fy[r][q] += f.y();
+            }
+        }
+        // test functions: R[b][a] = sum_{r,q} N_b(t_r) N_a(s_q) w_r w_q jac F[r][q]
+        double sx[3][3], sy[3][3];  // [b][q]
+        for (int r = 0; r < 3; ++r)
+          for (int q = 0; q < 3; ++q) {
+            const double w = w1[r] * w1[q] * jac;
+            fx[r][q] *= w;
+            fy[r][q] *= w;
+          }
+        for (int b = 0; b < 3; ++b)
+          for (int q = 0; q < 3; ++q) {
+            sx[b][q] = n1[0][b] * fx[0][q] + n1[1][b] * fx[1][q] + n1[2][b] * fx[2][q];
+            sy[b][q] = n1[0][b] * fy[0][q] + n1[1][b] * fy[1][q] + n1[2][b] * fy[2][q];
+          }
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a) {
+            const index_type k = 2 * (base + static_cast<index_type>(b) * m_nvx + a);
+            out[k] += n1[0][a] * sx[b][0] + n1[1][a] * sx[b][1] + n1[2][a] * sx[b][2];
+            out[k + 1] += n1[0][a] * sy[b][0] + n1[1][a] * sy[b][1] + n1[2][a] * sy[b][2];
+          }
       }
     }
   }
@@ -980,6 +1017,7 @@ class BasicTaylorHoodFluid {
   double m_max_diagonal = 1.0;
   double m_eps = 0.0;
   index_type m_factor_nonzeros = 0;
+  SetupTimings m_timings{};
   // Eigen's solvers are neither copyable nor movable: held by pointer; a copy of the
   // fluid starts without a factor and refactorises on its first solve.
   struct Factor {
