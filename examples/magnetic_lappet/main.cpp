@@ -25,7 +25,10 @@
 //     is the paper's Newmark gamma = 1, beta = 0.5, which is first order and dissipative. The
 //     tip trajectory, the energies and the Newton iterations are written as a CSV time series
 //     and two SVG plots. In vacuum the heavy lappet (rho = 1.7e5 kg/m^3 as printed) rings at its
-//     own frequency on top of the forced motion; with the fluid that ringing is damped.
+//     own frequency on top of the forced motion (the paper's Newmark damps it only weakly at
+//     this dt): the sharp contraction whips the tip through far more than the static range, past
+//     the vertical and across the body centre line (x < 0), where the real swimmer would meet
+//     its other lappet; no contact is modelled. The fluid is what tames this ringing.
 //
 // `--validate` runs a fast subset that checks the model against independent references: the
 // first eigenfrequency against the closed form, the static equilibrium under a constant field
@@ -40,6 +43,7 @@
 #include <exception>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -61,7 +65,7 @@ constexpr double pi = std::numbers::pi;
 // Cantilever roots beta_n l of cos(beta l) cosh(beta l) = -1 (validation.md).
 constexpr std::array<double, 3> cantilever_roots = {1.875104069, 4.694091133, 7.854757438};
 
-// The paper's statement (Sec. IV F): f_n = 3.52 sqrt(EI/(rho A L^4)) "is calculated to be 71.64 Hz".
+// The paper's statement (Sec. IV C): f_n = 3.52 sqrt(EI/(rho A L^4)) "is calculated to be 71.64 Hz".
 constexpr double paper_coefficient = 3.52;
 constexpr double paper_frequency = 71.64;
 
@@ -85,20 +89,28 @@ struct Parameters {
   bool validate_only = false;
   bool help = false;
 
-  /// Ranges of the command-line options; the message names the option.
+  /// Ranges of the command-line options; the message names the option, its value and the range.
   void validate() const {
-    require_at_least("--elements", elements, 2);
-    if (elements > 2000) detail::throw_invalid("--elements", elements, "", "in [2, 2000]");
+    if (elements < 2 || elements > 200)
+      throw InvalidParameter("--elements = " + std::to_string(elements) + ": must be an integer in [2, 200]");
     require_in_open_closed("--frequency", frequency, 0.0, 100.0, "Hz");
     require_in_range("--field-range", field_range, 0.0, 0.2, "T");
     require_in_open_closed("--cycles", cycles, 0.0, 100.0);
     require_in_open_closed("--dt", time_step, 0.0, 1.0e-2, "s");
     // Unconditional stability of Newmark's method: 2 beta >= gamma >= 1/2 (validation.md).
     require_in_range("--gamma", newmark_gamma, 0.5, 1.0);
-    require_in_range("--beta", newmark_beta, 0.5 * newmark_gamma, 0.5);
+    if (!(newmark_beta >= 0.5 * newmark_gamma && newmark_beta <= 0.5)) {
+      std::ostringstream os;
+      os << "--beta = " << newmark_beta << ": must be in [" << 0.5 * newmark_gamma
+         << ", 0.5] (2 beta >= gamma = " << newmark_gamma << " for unconditional stability)";
+      throw InvalidParameter(os.str());
+    }
     const double steps = cycles / (frequency * time_step);
-    if (steps > 2.0e6)
-      detail::throw_invalid("--cycles / (--frequency * --dt)", steps, "steps", "<= 2e6");
+    if (steps > 2.0e6) {
+      std::ostringstream os;
+      os << "--cycles / (--frequency * --dt) = " << steps << " steps: must be <= 2e6";
+      throw InvalidParameter(os.str());
+    }
   }
 };
 
@@ -112,7 +124,7 @@ void print_help() {
       "  --frequency F     actuation frequency f_m (Hz), in (0, 100]            default %g Hz\n"
       "  --field-range B   max - min of B0(t) over a cycle (T), in [0, 0.2]     default %g T\n"
       "  --dt DT           time step (s), in (0, 0.01]                          default %g s\n"
-      "  --elements N      beam elements on the lappet, in [2, 2000]            default %d\n"
+      "  --elements N      beam elements on the lappet, in [2, 200]             default %d\n"
       "  --gamma G         Newmark gamma, in [0.5, 1]                           default %g\n"
       "  --beta B          Newmark beta, in [gamma/2, 0.5] (2 beta >= gamma)    default %g\n"
       "  --output DIR      output directory (created if missing)                default ./%s\n"
@@ -272,6 +284,13 @@ Sample sample(const Structure& s, const MagneticCouple<Field>& c, double t, int 
           s.kinetic_energy(), magnetic_energy(s, c, t), iterations};
 }
 
+/// Newton tolerance of a transient step, relative to the largest element force (the couple's
+/// nodal forces, ~A M B). Not the structure's default 1e-10: rounding in the corotational chord
+/// angle leaves a residual floor growing like EI eps |x| / L0^3 (measured about 5e-11 of the scale
+/// with 50 elements on the lappet, 3e-10 with 100, 4e-9 with 200, which is why --elements stops
+/// at 200); 1e-8 of a 2e-2 N scale is far below the loads that matter.
+constexpr double step_tolerance = 1e-8;
+
 /// steps transient steps of size dt from the structure's current time; obs(sample) after each
 /// (and once before the first). t = t0 + n dt, never accumulated.
 template <class Field, class Integrator, class Observer>
@@ -282,7 +301,7 @@ void integrate(Structure& s, const MagneticCouple<Field>& c, const Integrator& i
   obs(sample(s, c, t0, 0));
   for (long n = 0; n < steps; ++n) {
     const double t_n = t0 + static_cast<double>(n) * dt;
-    const beam::StepResult r = s.do_step(integrator, t_n, dt);
+    const beam::StepResult r = s.do_step(integrator, t_n, dt, step_tolerance);
     obs(sample(s, c, t0 + static_cast<double>(n + 1) * dt, r.iterations));
   }
 }
@@ -394,13 +413,19 @@ class MagneticLappet {
     const double E = m_p.section.youngs_modulus;
     const double l = m_p.lappet_length;
     std::printf("\nEigenfrequencies of the unloaded lappet (clamped-free, l = L/2 = %g mm):\n", l * 1e3);
-    std::printf("  n   finite elements (Hz)   Euler-Bernoulli (beta_n l)^2/(2 pi) sqrt(EI/(rho A l^4)) (Hz)   deviation\n");
+    std::printf("  closed form (Euler-Bernoulli): f_n = (beta_n l)^2/(2 pi) sqrt(EI/(rho A l^4))\n");
+    std::printf("  n   finite elements (Hz)   closed form (Hz)   deviation   rotary-inertia estimate -(beta_n r)^2/2\n");
+    // The element's mass carries the rotary inertia rho I of the section (a Rayleigh beam), which
+    // lowers omega_n by about (beta_n r)^2 / 2 to first order, r^2 = I/A = h^2/12.
+    const double r2 = m_p.section.second_moment() / m_p.section.area();
     for (int n = 0; n < 3; ++n) {
       const double fe = omega(n) / (2 * pi);
       const double cf = cantilever_roots[n] * cantilever_roots[n] / (2 * pi) * frequency_scale(l, E);
       m_frequencies[n] = fe;
       m_closed_form[n] = cf;
-      std::printf("  %d   %20.4f   %20.4f %40s %+.3f %%\n", n + 1, fe, cf, "", 100 * (fe / cf - 1));
+      const double beta = cantilever_roots[n] / l;
+      std::printf("  %d   %20.4f   %16.4f   %+8.3f %%   %+8.3f %%\n", n + 1, fe, cf, 100 * (fe / cf - 1),
+                  -50 * beta * beta * r2);
     }
     // The paper's figure and what it could have been.
     const double at_l = paper_coefficient * frequency_scale(l, E);
@@ -408,7 +433,7 @@ class MagneticLappet {
     const double E_needed = E * std::pow(paper_frequency / at_l, 2);
     const double l_needed = l * std::sqrt(at_l / paper_frequency);
     const double E_needed_hz = E * std::pow(2 * pi * paper_frequency / at_l, 2);
-    std::printf("\nThe paper (Sec. IV F): f_n = 3.52 sqrt(EI/(rho A L^4)) \"is calculated to be 71.64 Hz\".\n");
+    std::printf("\nThe paper (Sec. IV C): f_n = 3.52 sqrt(EI/(rho A L^4)) \"is calculated to be 71.64 Hz\".\n");
     std::printf("  3.52 = (beta_1 l)^2 = %.4f is the coefficient of the ANGULAR frequency omega_1 (rad/s).\n",
                 cantilever_roots[0] * cantilever_roots[0]);
     std::printf("  3.52 sqrt(EI/(rho A l^4)), l = L/2 = %g mm : %8.3f  (rad/s, i.e. f_1 = %.3f Hz)\n", l * 1e3,
@@ -508,6 +533,9 @@ class MagneticLappet {
     std::printf("  tip deflection y in [%.5f, %.5f] mm (range %.5f mm = %.3f l)\n", y_min * 1e3, y_max * 1e3,
                 (y_max - y_min) * 1e3, (y_max - y_min) / m_p.lappet_length);
     std::printf("  tip x down to %.5f mm, tip rotation in [%.4f, %.4f] rad\n", x_min * 1e3, rot_min, rot_max);
+    if (x_min < 0)
+      std::printf("  (x < 0: the tip crosses the body centre line; in vacuum nothing stops it, and the model\n"
+                  "   has no contact with the other lappet)\n");
     std::printf("  Newton iterations: %.2f per step on average, %d at most\n",
                 double(total_iterations) / double(std::max(1L, steps)), max_iterations);
     std::printf("  wrote %s (%zu rows), tip_trajectory.svg, tip_and_field.svg in %s\n",
