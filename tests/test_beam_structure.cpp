@@ -1,0 +1,288 @@
+// BeamStructure, for every beam model: supports against a closed form (guided cantilever =
+// half of a clamped-clamped beam), the velocity-form Jacobian against finite differences, free
+// vibration with Newmark(1/2, 1/4) at the closed-form first eigenfrequency with energy conserved
+// (validation.md: average acceleration is second order and non-dissipative), the algorithmic
+// damping of the paper's Newmark(1, 1/2), generalized-alpha, no allocation in the step loop, and
+// parameter validation.
+// ctest-labels: unit;beam
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "check.hpp"
+#include "ephyra/beam.hpp"
+#include "ephyra/time.hpp"
+
+// Counting global allocator: the step loop must not allocate.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace ephyra;
+using beam::BeamSection;
+using beam::BeamStructure;
+using beam::DistributedCouple;
+using beam::NodalDof;
+using beam::Support;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+const double beta1_L = 1.875104069;  // validation.md
+
+// Symmetry node at x = 0 (x and theta fixed), clamped at x = L, force P down at the symmetry
+// node: half of a clamped-clamped beam of span 2L under 2P, centre deflection
+// 2P (2L)^3 / (192 EI) = P L^3 / (12 EI) (Roark, Table 8.1). Small load: linear regime.
+template <class Beam>
+void guided_cantilever() {
+  const BeamSection section;
+  const double L = 1e-3;
+  auto s = BeamStructure<Beam>::straight({0, 0}, {L, 0}, 8, section);
+  s.set_support(0, Support::symmetry);
+  s.set_support(8, Support::clamped);
+  const double P = 1e-5 * section.bending_stiffness() / (L * L);
+  s.set_nodal_load(0, {0, -P}, 0);
+  s.solve_static(1, 1e-12, 20);
+  const double exact = P * L * L * L / (12 * section.bending_stiffness());
+  EPHYRA_CHECK_REL(-s.node_position(0).y(), exact, 1e-6);
+  EPHYRA_CHECK(s.node_position(0).x() == 0.0 && s.node_rotation(0) == 0.0);
+  EPHYRA_CHECK(s.node_position(8) == Vector2(L, 0) && s.node_rotation(8) == 0.0);
+  EPHYRA_CHECK(s.is_constrained(s.dof_index(0, NodalDof::x)) && !s.is_constrained(s.dof_index(0, NodalDof::y)));
+}
+
+// d r / d v of evaluate() against central differences, with inertia, a couple and a nodal load,
+// at a large-deformation state; constrained rows and columns are the identity with r_c = v_c.
+template <class Beam, class Integrator>
+void jacobian_matches_finite_differences(const Integrator& integrator) {
+  const BeamSection section;
+  const double L = 1e-3;
+  auto s = BeamStructure<Beam>::straight({0, 0}, {L, 0}, 6, section);
+  s.set_support(0, Support::clamped);
+  const double EI = section.bending_stiffness();
+  s.set_distributed_couple([EI, L](double t, double sa, double theta) {
+    const double a = (2.0 + t) * EI / (L * L) * (1.0 + sa / L);
+    return DistributedCouple{a * std::cos(theta), -a * std::sin(theta)};
+  });
+  s.set_nodal_load(6, {0.3 * EI / (L * L), 0}, 0.1 * EI / L);
+  s.solve_static(10, 1e-10, 30);  // large deformation (tip rotation ~ 1.5 rad)
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Index n = s.dof_count();
+  const double w1 = beta1_L * beta1_L * std::sqrt(EI / (section.mass_per_length() * std::pow(L, 4)));
+  Vector v(n), a(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    v(i) = (i % 3 == 2 ? 1.0 : L) * w1 * 0.1 * u(rng) * !s.is_constrained(i);
+    a(i) = (i % 3 == 2 ? 1.0 : L) * w1 * w1 * 0.1 * u(rng) * !s.is_constrained(i);
+  }
+  s.set_velocity(v);
+  s.set_acceleration(a);
+  const double dt = 0.05 / w1;
+  s.begin_step(integrator, integrator.weights(dt), 0.0);
+  Vector guess = v;
+  for (Eigen::Index i = 0; i < n; ++i) guess(i) += 0.05 * (i % 3 == 2 ? 1.0 : L) * w1 * u(rng);
+  Vector r(n), rp(n), rm(n);
+  SparseMatrix J;
+  s.evaluate(guess, r, J);
+  const Matrix Jd(J);
+  double worst = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double scale_j = (j % 3 == 2) ? 1.0 : L;
+    if (s.is_constrained(j)) {
+      EPHYRA_CHECK(Jd(j, j) == 1.0 && Jd.col(j).norm() == 1.0 && Jd.row(j).norm() == 1.0);
+      EPHYRA_CHECK(r(j) == guess(j));
+      continue;
+    }
+    const double h = 1e-6 * scale_j * w1;
+    Vector gp = guess, gm = guess;
+    gp(j) += h;
+    gm(j) -= h;
+    s.evaluate(gp, rp);
+    s.evaluate(gm, rm);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (s.is_constrained(i)) continue;
+      const double scale_i = (i % 3 == 2) ? 1.0 : L;
+      const double fd = (rp(i) - rm(i)) / (2 * h);
+      worst = std::max(worst, std::abs(Jd(i, j) - fd) * scale_i * scale_j);
+    }
+  }
+  double norm = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j)
+      norm = std::max(norm, std::abs(Jd(i, j)) * ((i % 3 == 2) ? 1.0 : L) * ((j % 3 == 2) ? 1.0 : L));
+  std::printf("%s + %s: Jacobian vs FD, max scaled difference %.2e\n", std::string(Beam::name()).c_str(),
+              std::string(Integrator::name()).c_str(), worst / norm);
+  EPHYRA_CHECK(worst <= 1e-6 * norm);
+}
+
+struct Vibration {
+  double period;        // measured, from upward zero crossings of the tip deflection, / T_modal
+  double modal_error;   // omega_1 of modal_analysis / closed form - 1
+  double energy_drift;  // max |E - E0| / E0 over the run
+  double energy_ratio;  // E_end / E0
+  long allocations;     // during the step loop
+};
+
+// Cantilever (lappet: L = 1 mm, 20 elements) released from rest in its first mode shape (tip
+// amplitude 1e-3 L), stepped over `periods` periods with `steps_per_period` steps. The period is
+// measured against T = 2 pi / omega_1 of the structure's modal analysis, which is itself checked
+// here against the closed form (it includes CorotationalBeam's rotary inertia, a Rayleigh-beam
+// lowering of ~6e-4 at L/h = 15).
+template <class Beam, class Integrator>
+Vibration free_vibration(const Integrator& integrator, int periods, int steps_per_period) {
+  const BeamSection section;
+  const double L = 1e-3;
+  auto s = BeamStructure<Beam>::straight({0, 0}, {L, 0}, 20, section);
+  s.set_support(0, Support::clamped);
+  const double w_exact =
+      beta1_L * beta1_L * std::sqrt(section.bending_stiffness() / (section.mass_per_length() * std::pow(L, 4)));
+  const auto modes = s.modal_analysis(1);
+  const double w1 = modes.angular_frequencies(0);
+  const auto tip = s.node_count() - 1;
+  const Vector phi = modes.mode_shapes.col(0) / modes.mode_shapes(s.dof_index(tip, NodalDof::y), 0);
+  s.set_configuration(s.configuration() + 1e-3 * L * phi);
+  s.initialize_acceleration(0.0);
+  const double T = 2 * pi / w1, dt = T / steps_per_period;
+  const double e0 = s.strain_energy() + s.kinetic_energy();
+  Vibration out{0, w1 / w_exact - 1, 0, 0, 0};
+  std::vector<double> crossings;
+  crossings.reserve(64);
+  double y_prev = s.node_position(tip).y();
+  const int steps = periods * steps_per_period;
+  const long before = g_allocations.load();
+  for (int n = 0; n < steps; ++n) {
+    const double t_n = n * dt;
+    s.do_step(integrator, t_n, dt, 1e-10, 20);
+    const double y = s.node_position(tip).y();
+    if (y_prev < 0 && y >= 0 && crossings.size() < crossings.capacity())
+      crossings.push_back(t_n + dt * (-y_prev) / (y - y_prev));
+    y_prev = y;
+    const double e = s.strain_energy() + s.kinetic_energy();
+    out.energy_drift = std::max(out.energy_drift, std::abs(e - e0) / e0);
+    out.energy_ratio = e / e0;
+  }
+  out.allocations = g_allocations.load() - before;
+  out.period = (crossings.back() - crossings.front()) / double(crossings.size() - 1) / T;
+  std::printf("%s + %s: omega_1 / closed form - 1 = %.2e, period / T1 - 1 = %.3e, energy drift %.2e, "
+              "E_end/E0 = %.4f, %ld allocations\n",
+              std::string(Beam::name()).c_str(), std::string(Integrator::name()).c_str(), out.modal_error,
+              out.period - 1, out.energy_drift, out.energy_ratio, out.allocations);
+  return out;
+}
+
+template <class Beam>
+void transient() {
+  const double Omega = 2 * pi / 100;  // omega_1 dt
+  // Average acceleration: second order, the trapezoidal period elongation
+  // T_h / T = 1 + Omega^2 / 12 + O(Omega^4) (Hughes, The Finite Element Method, Sec. 9.3), and
+  // energy conserved (validation.md: spectral radius 1).
+  const auto avg = free_vibration<Beam>(time::Newmark(time::NewmarkParameters{0.5, 0.25}), 5, 100);
+  EPHYRA_CHECK_NEAR(avg.modal_error, 0.0, 2e-3);
+  EPHYRA_CHECK_NEAR(avg.period - 1, Omega * Omega / 12, 1e-4);
+  EPHYRA_CHECK(avg.energy_drift <= 1e-5);
+  EPHYRA_CHECK(avg.allocations == 0);
+  // The paper's Newmark(1, 1/2): first order, algorithmic damping ratio (gamma - 1/2) Omega / 2
+  // for small Omega (Hughes, Sec. 9.3), so E decays like exp(-4 pi xi n) over n periods.
+  const auto paper = free_vibration<Beam>(time::Newmark(), 5, 100);
+  const double xi = 0.5 * Omega / 2;
+  EPHYRA_CHECK_REL(paper.energy_ratio, std::exp(-4 * pi * xi * 5), 0.02);
+  // Generalized-alpha, rho_inf = 0.8: second order, little dissipation at low frequency.
+  const auto ga = free_vibration<Beam>(time::GeneralizedAlpha(), 5, 100);
+  EPHYRA_CHECK_NEAR(ga.period, 1.0, 1e-3);
+  EPHYRA_CHECK(ga.energy_ratio < 1.0 && ga.energy_ratio > 0.99);
+  EPHYRA_CHECK(ga.allocations == 0);
+}
+
+// The coupler's loop (begin_step / evaluate / factorize_jacobian / solve_jacobian / commit_step)
+// reproduces do_step.
+template <class Beam>
+void velocity_form_api_reproduces_do_step() {
+  const BeamSection section;
+  const double L = 1e-3;
+  auto a = BeamStructure<Beam>::straight({0, 0}, {L, 0}, 10, section);
+  a.set_support(0, Support::clamped);
+  a.set_nodal_load(10, {0, -2.0 * section.bending_stiffness() / (L * L)}, 0);
+  auto b = a;
+  const time::Newmark integrator;
+  const double dt = 1e-4;
+  Vector v(a.dof_count()), r(a.dof_count());
+  for (int n = 0; n < 20; ++n) {
+    a.do_step(integrator, n * dt, dt, 1e-12, 20);
+    b.begin_step(integrator, integrator.weights(dt), n * dt);
+    v = b.velocity();
+    for (int it = 0; it < 20; ++it) {
+      b.evaluate(v, r);
+      if (r.lpNorm<Eigen::Infinity>() <= 1e-12 * b.residual_scale()) break;
+      b.factorize_jacobian();
+      b.solve_jacobian(r);
+      v -= r;
+    }
+    b.commit_step(v);
+  }
+  EPHYRA_CHECK_NEAR(a.configuration(), b.configuration(), 1e-9 * L);
+  EPHYRA_CHECK(a.step_count() == 20 && std::abs(a.time() - 20 * dt) < 1e-15);
+  EPHYRA_CHECK(a.node_position(10).y() < -0.01 * L);  // it moved
+}
+
+void rejects_bad_parameters() {
+  using S = BeamStructure<beam::CorotationalBeam>;
+  const BeamSection section;
+  const Vector2 A(0, 0), B(1e-3, 0);
+  EPHYRA_CHECK_THROWS(S(std::vector<Vector2>{A}, section), InvalidParameter);
+  EPHYRA_CHECK_THROWS(S(std::vector<Vector2>{A, A}, section), InvalidParameter);
+  EPHYRA_CHECK_THROWS(S(std::vector<Vector2>{A, Vector2(NAN, 0)}, section), InvalidParameter);
+  EPHYRA_CHECK_THROWS(S::straight(A, B, 0, section), InvalidParameter);
+  EPHYRA_CHECK_THROWS(S::straight(A, A, 4, section), InvalidParameter);
+  BeamSection bad;
+  bad.density = 0;
+  EPHYRA_CHECK_THROWS(S::straight(A, B, 4, bad), InvalidParameter);
+  auto s = S::straight(A, B, 4, section);
+  EPHYRA_CHECK_THROWS(s.set_support(5, Support::clamped), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.set_nodal_load(-1, {0, 0}, 0), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.set_nodal_load(1, {INFINITY, 0}, 0), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.set_distributed_force(4, {0, 1}), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.solve_static(0), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.solve_static(1, -1.0), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.set_configuration(Vector::Zero(3)), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.modal_analysis(0), InvalidParameter);
+  EPHYRA_CHECK_THROWS(s.do_step(time::Newmark(), 0.0, -1e-4), InvalidParameter);
+  try {
+    (void)S::straight(A, B, 0, section);
+  } catch (const InvalidParameter& e) {
+    EPHYRA_CHECK(std::string(e.what()) == "beam_structure.elements = 0: must be >= 1");
+  }
+  // An unloaded free-free structure has a singular tangent: a static solve with a load fails loudly.
+  auto free_beam = S::straight(A, B, 4, section);
+  free_beam.set_nodal_load(4, {0, 1e-6}, 0);
+  EPHYRA_CHECK_THROWS(free_beam.solve_static(1, 1e-10, 5, 2), SolverFailure);
+}
+
+template <class Beam>
+void run_structure_tests() {
+  guided_cantilever<Beam>();
+  jacobian_matches_finite_differences<Beam>(time::Newmark());
+  jacobian_matches_finite_differences<Beam>(time::GeneralizedAlpha());
+  transient<Beam>();
+  velocity_form_api_reproduces_do_step<Beam>();
+}
+
+}  // namespace
+
+int main() {
+  run_structure_tests<beam::CorotationalBeam>();
+  run_structure_tests<beam::VonKarmanBeam>();
+  rejects_bad_parameters();
+  return ephyra::test::report();
+}
