@@ -262,11 +262,11 @@ void vtk_output() {
   bc.top = BoundaryCondition::constant_velocity(Vector2(1.0, 0.0));
   fluid::TaylorHoodFluid f(fluid::RectilinearGrid::uniform(0, 1, 3, 0, 1, 2), bc, par);
   f.setup(time::Newmark{}, 0.05);
-  fluid::PvdCollection pvd("fluid_test.pvd");
+  io::PvdCollection pvd("fluid_test.pvd");
   for (int frame = 0; frame < 2; ++frame) {
     f.advance(2);
     const std::string name = "fluid_test_" + std::to_string(frame) + ".vtu";
-    f.write_vtu(name);
+    f.write_vtu(name, io::VtkEncoding::ascii);
     pvd.add(f.time(), name);
   }
   std::ifstream in("fluid_test_1.vtu");
@@ -295,9 +295,35 @@ void vtk_output() {
   for (index_type k = 0; k < 35; ++k)
     dv = std::max(dv, std::abs(vel[static_cast<std::size_t>(3 * k)] - f.velocity()[2 * k]) +
                           std::abs(vel[static_cast<std::size_t>(3 * k + 1)] - f.velocity()[2 * k + 1]));
-  EPHYRA_CHECK(dv == 0.0);  // 17 significant digits: exact round trip
+  EPHYRA_CHECK(dv == 0.0);  // shortest round-trip decimals: exact
   // pressure at a corner node (i, j) = (2, 0) of velocity nodes is pressure node (1, 0)
   EPHYRA_CHECK(pre[2] == f.pressure()[f.pressure_node(1, 0)]);
+  // vorticity of the rigid rotation u = (-y, x) is 2 everywhere (dv/dx - du/dy)
+  Vector rot(f.num_velocity_dofs());
+  for (int j = 0; j < f.velocity_nodes_y(); ++j)
+    for (int i = 0; i < f.velocity_nodes_x(); ++i) {
+      const Vector2 x = f.node_position(i, j);
+      rot.segment<2>(2 * f.velocity_node(i, j)) = Vector2(-x.y(), x.x());
+    }
+  f.set_initial_state(0.0, rot, Vector::Zero(rot.size()));
+  f.write_vtu("fluid_test_rotation.vtu", io::VtkEncoding::ascii);
+  {
+    std::ifstream rin("fluid_test_rotation.vtu");
+    std::stringstream rs;
+    rs << rin.rdbuf();
+    const std::string rtext = rs.str();
+    const auto start = rtext.find("Name=\"vorticity\"");
+    const auto open = rtext.find('>', start) + 1;
+    std::istringstream values(rtext.substr(open, rtext.find("</DataArray>", open) - open));
+    int n = 0;
+    double d, worst = 0;
+    while (values >> d) {
+      worst = std::max(worst, std::abs(d - 2.0));
+      ++n;
+    }
+    EPHYRA_CHECK(n == 35);
+    EPHYRA_CHECK(worst < 1e-12);
+  }
   std::ifstream pin("fluid_test.pvd");
   std::stringstream ps;
   ps << pin.rdbuf();

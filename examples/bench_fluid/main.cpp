@@ -51,7 +51,8 @@ double seconds(F&& f) {
   return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 }
 
-Row run(int cells, fluid::TaylorHoodParameters par, int repeats) {
+template <class Integrator = time::Newmark>
+Row run(int cells, fluid::TaylorHoodParameters par, int repeats, const Integrator& integrator = {}) {
   fluid::BoundaryConditions bc;
   bc.left = fluid::BoundaryCondition::symmetry();
   bc.right = fluid::BoundaryCondition::no_slip();
@@ -59,7 +60,7 @@ Row run(int cells, fluid::TaylorHoodParameters par, int repeats) {
   bc.top = fluid::BoundaryCondition::traction_free();
   fluid::TaylorHoodFluid f(bench_grid(cells), bc, par);
   f.set_frame_velocity(Vector2(0.0, 2e-3));
-  f.setup(time::Newmark{}, 1e-4);
+  f.setup(integrator, 1e-4);
   // start from a swirling flow (a few mm/s) so that convection and solves work on real data
   Vector u0(f.num_velocity_dofs());
   for (int j = 0; j < f.velocity_nodes_y(); ++j)
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
   struct Grid {
     int tag, cells;
   };
-  const std::vector<Grid> grids = {{9, 29}, {36, 62}, {140, 114}};
+  const std::vector<Grid> grids = {{9, 29}, {36, 62}, {140, 126}};
   print_header();
   for (const auto& g : grids) {
     if (only != 0 && only != g.tag) continue;
@@ -138,6 +139,10 @@ int main(int argc, char** argv) {
       par.solver = solver;
       if (solver == fluid::FluidLinearSolver::sparse_lu) par.regularisation = 0.0;
       print(run(g.cells, par, repeats), std::string(fluid::solver_name(solver)));
+    }
+    if (g.tag == 36) {
+      // generalized-alpha adds the (1 - w_f) K u_n history term (one sparse product)
+      print(run(g.cells, fluid::TaylorHoodParameters{}, repeats, time::GeneralizedAlpha{}), "LDLT+AMD gen-alpha");
     }
     if (g.tag == 9) {
       // what the two devices of the LDL^T buy, on the small grid

@@ -1,5 +1,5 @@
 // Umbrella header of the fluid slot: the graded tensor-product grid, boundary
-// conditions, the Taylor–Hood Q2Q1 Navier–Stokes / Stokes fluid and its VTK output.
+// conditions, the Taylor–Hood Q2Q1 Navier–Stokes / Stokes fluid (VTK output via io/).
 #pragma once
 
 #include "ephyra/fluid/boundary.hpp"
@@ -7,4 +7,3 @@
 #include "ephyra/fluid/grid.hpp"
 #include "ephyra/fluid/ordering.hpp"
 #include "ephyra/fluid/taylor_hood.hpp"
-#include "ephyra/fluid/vtk_output.hpp"

@@ -53,9 +53,11 @@
 #include <ctime>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -68,7 +70,7 @@
 #include "ephyra/fluid/element.hpp"
 #include "ephyra/fluid/grid.hpp"
 #include "ephyra/fluid/ordering.hpp"
-#include "ephyra/fluid/vtk_output.hpp"
+#include "ephyra/io/vtk.hpp"
 #include "ephyra/time/velocity_form.hpp"
 #include "ephyra/types.hpp"
 
@@ -541,19 +543,17 @@ class BasicTaylorHoodFluid {
     return r.norm() / std::max(b.norm(), std::numeric_limits<double>::min());
   }
 
-  /// \brief Writes the current frame as VTK XML unstructured grid (.vtu): biquadratic
-  /// cells, point data velocity, pressure (Q1 interpolated) and vorticity (nodal average).
-  void write_vtu(const std::string& path) const {
-    const auto nodes = static_cast<std::size_t>(m_nvx) * static_cast<std::size_t>(m_nvy);
-    std::vector<double> px(nodes), py(nodes), vorticity(nodes, 0.0), count(nodes, 0.0), pressure(nodes, 0.0);
+  /// \brief Writes the current frame as a VTK XML unstructured grid (.vtu, io::VtuWriter):
+  /// lab-frame node positions, biquadratic cells (VTK type 28), point data velocity,
+  /// pressure (the Q1 field at every Q2 node) and vorticity dv/dx - du/dy (averaged over
+  /// the elements sharing a node), and the time. Collect frames with io::PvdCollection.
+  void write_vtu(const std::filesystem::path& path, io::VtkEncoding encoding = io::VtkEncoding::base64) const {
+    const index_type nodes = static_cast<index_type>(m_nvx) * m_nvy;
+    Eigen::Matrix<double, Eigen::Dynamic, 2> points(nodes, 2);
+    Vector vorticity = Vector::Zero(nodes), count = Vector::Zero(nodes), pressure = Vector::Zero(nodes);
     for (int j = 0; j < m_nvy; ++j)
-      for (int i = 0; i < m_nvx; ++i) {
-        const auto k = static_cast<std::size_t>(velocity_node(i, j));
-        const Vector2 x = node_position(i, j);
-        px[k] = x.x();
-        py[k] = x.y();
-      }
-    // vorticity dv/dx - du/dy: averaged over the elements sharing a node
+      for (int i = 0; i < m_nvx; ++i) points.row(velocity_node(i, j)) = node_position(i, j).transpose();
+    Eigen::Matrix<index_type, Eigen::Dynamic, 9, Eigen::RowMajor> cells(static_cast<index_type>(m_nex) * m_ney, 9);
     for (int ej = 0; ej < m_ney; ++ej)
       for (int ei = 0; ei < m_nex; ++ei) {
         const double hx = m_grid.width(ei), hy = m_grid.height(ej);
@@ -567,7 +567,7 @@ class BasicTaylorHoodFluid {
                 w += detail::quadratic_derivative(aa, s) * detail::quadratic(bb, t) * 2.0 / hx * m_u[2 * node + 1] -
                      detail::quadratic(aa, s) * detail::quadratic_derivative(bb, t) * 2.0 / hy * m_u[2 * node];
               }
-            const auto k = static_cast<std::size_t>(velocity_node(2 * ei + a, 2 * ej + b));
+            const index_type k = velocity_node(2 * ei + a, 2 * ej + b);
             vorticity[k] += w;
             count[k] += 1.0;
             double p = 0;
@@ -576,24 +576,21 @@ class BasicTaylorHoodFluid {
                 p += detail::linear(aa, s) * detail::linear(bb, t) * m_pressure[pressure_node(ei + aa, ej + bb)];
             pressure[k] = p;
           }
-      }
-    for (std::size_t k = 0; k < nodes; ++k) vorticity[k] /= count[k];
-    std::vector<std::array<index_type, 9>> cells;
-    cells.reserve(static_cast<std::size_t>(m_nex) * static_cast<std::size_t>(m_ney));
-    for (int ej = 0; ej < m_ney; ++ej)
-      for (int ei = 0; ei < m_nex; ++ei) {
         const int i = 2 * ei, j = 2 * ej;
         // VTK_BIQUADRATIC_QUAD: corners counter-clockwise, edge midpoints, centre
-        cells.push_back({velocity_node(i, j), velocity_node(i + 2, j), velocity_node(i + 2, j + 2),
-                         velocity_node(i, j + 2), velocity_node(i + 1, j), velocity_node(i + 2, j + 1),
-                         velocity_node(i + 1, j + 2), velocity_node(i, j + 1), velocity_node(i + 1, j + 1)});
+        cells.row(static_cast<index_type>(ej) * m_nex + ei) << velocity_node(i, j), velocity_node(i + 2, j),
+            velocity_node(i + 2, j + 2), velocity_node(i, j + 2), velocity_node(i + 1, j), velocity_node(i + 2, j + 1),
+            velocity_node(i + 1, j + 2), velocity_node(i, j + 1), velocity_node(i + 1, j + 1);
       }
-    std::vector<double> ux(nodes), uy(nodes);
-    for (std::size_t k = 0; k < nodes; ++k) {
-      ux[k] = m_u[static_cast<index_type>(2 * k)];
-      uy[k] = m_u[static_cast<index_type>(2 * k + 1)];
-    }
-    detail::write_biquadratic_vtu(path, px, py, cells, ux, uy, pressure, vorticity, m_time);
+    vorticity = vorticity.cwiseQuotient(count);
+    io::VtuWriter frame;
+    frame.set_points(points)
+        .set_cells(cells, io::VtkCellType::biquadratic_quad)
+        .set_time(m_time)
+        .add_point_data("velocity", std::span<const double>(m_u.data(), static_cast<std::size_t>(m_u.size())), 2)
+        .add_point_data("pressure", pressure)
+        .add_point_data("vorticity", vorticity);
+    frame.write(path, encoding);
   }
 
  private:
