@@ -415,13 +415,13 @@ class SchurPointCoupling {
       }
       // G Z is symmetric in exact arithmetic; LDLT reads the lower triangle
       m_ldlt.compute(m_h);  // reads the lower triangle only
-      if (m_ldlt.info() != Eigen::Success)
-        throw SolverFailure("coupling: LDL^T of the Schur complement failed", t_new, step_number, residual);
       m_rc = m_dlambda;
-      m_dlambda = m_ldlt.solve(m_rc);
-      if (!m_dlambda.allFinite())
-        throw SolverFailure("coupling: singular Schur complement (too many collocation points?)", t_new,
-                            step_number, residual);
+      if (m_ldlt.info() == Eigen::Success) m_dlambda = m_ldlt.solve(m_rc);
+      if (m_ldlt.info() != Eigen::Success || !m_dlambda.allFinite())
+        throw SolverFailure("coupling: singular Schur complement G J^-1 G^T + S: more collocation points than the "
+                            "local fluid velocity space can honour (at most 2 per element width, see "
+                            "coupling/point_coupling.hpp), or use PenaltyCoupling",
+                            t_new, step_number, residual);
       m_lambda += m_dlambda;
       if constexpr (HasBeam) {
         // dv = -J^{-1}(r_1 + G^T dlambda) = -(y + Z dlambda)
