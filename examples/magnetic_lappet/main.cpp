@@ -46,8 +46,11 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Cholesky>
 
 #include "ephyra/beam.hpp"
 #include "ephyra/errors.hpp"
@@ -58,7 +61,8 @@
 namespace {
 
 using namespace ephyra;
-using Structure = beam::BeamStructure<beam::CorotationalBeam>;
+template <class Element>
+using Structure = beam::BeamStructure<Element>;
 
 constexpr double pi = std::numbers::pi;
 
@@ -85,6 +89,9 @@ struct Parameters {
   double time_step = 1.0e-4;              // dt (s), the paper's
   double newmark_gamma = 1.0;             // the paper's Newmark parameters (Sec. II A)
   double newmark_beta = 0.5;
+  std::string beam = "corotational";      // or "von-karman" (the paper's updated-Lagrangian Eq. 2)
+  std::string integrator = "newmark";     // or "generalized-alpha" (Chung & Hulbert 1993)
+  double rho_infinity = 0.8;              // generalized-alpha spectral radius at dt omega -> infinity
   std::filesystem::path output_directory = "magnetic_lappet_output";
   bool validate_only = false;
   bool help = false;
@@ -105,6 +112,11 @@ struct Parameters {
          << ", 0.5] (2 beta >= gamma = " << newmark_gamma << " for unconditional stability)";
       throw InvalidParameter(os.str());
     }
+    if (beam != "corotational" && beam != "von-karman")
+      throw InvalidParameter("--beam = '" + beam + "': must be corotational or von-karman");
+    if (integrator != "newmark" && integrator != "generalized-alpha")
+      throw InvalidParameter("--integrator = '" + integrator + "': must be newmark or generalized-alpha");
+    require_in_range("--rho-inf", rho_infinity, 0.0, 1.0);
     const double steps = cycles / (frequency * time_step);
     if (steps > 2.0e6) {
       std::ostringstream os;
@@ -125,16 +137,21 @@ void print_help() {
       "  --field-range B   max - min of B0(t) over a cycle (T), in [0, 0.2]     default %g T\n"
       "  --dt DT           time step (s), in (0, 0.01]                          default %g s\n"
       "  --elements N      beam elements on the lappet, in [2, 200]             default %d\n"
+      "  --beam B          corotational or von-karman (element formulation)     default %s\n"
+      "  --integrator I    newmark or generalized-alpha                         default %s\n"
       "  --gamma G         Newmark gamma, in [0.5, 1]                           default %g\n"
       "  --beta B          Newmark beta, in [gamma/2, 0.5] (2 beta >= gamma)    default %g\n"
+      "  --rho-inf R       generalized-alpha rho_infinity, in [0, 1]            default %g\n"
       "  --output DIR      output directory (created if missing)                default ./%s\n"
       "  --validate        fast checks against independent references; exit 1 on failure\n"
+      "                    (for the chosen --beam and --elements)\n"
       "  --help            this text\n\n"
       "Fixed (paper Sec. III B): E = %g MPa, h = %g mm, rho = %g kg/m^3, lappet length L/2 = %g mm,\n"
       "per unit depth; magnetization Eq. (8)-(9), right lappet. Exit codes: 0 ok, 1 failure,\n"
-      "2 bad command line.\n",
-      p.cycles, p.frequency, p.field_range, p.time_step, p.elements, p.newmark_gamma, p.newmark_beta,
-      p.output_directory.string().c_str(), p.section.youngs_modulus * 1e-6, p.section.thickness * 1e3,
+      "2 bad command line. In vacuum the contraction whips the tip: the non-dissipative choices\n"
+      "(gamma = 0.5, beta = 0.25, or rho-inf near 1) can lose Newton convergence there.\n",
+      p.cycles, p.frequency, p.field_range, p.time_step, p.elements, p.beam.c_str(), p.integrator.c_str(), p.newmark_gamma,
+      p.newmark_beta, p.rho_infinity, p.output_directory.string().c_str(), p.section.youngs_modulus * 1e-6, p.section.thickness * 1e3,
       p.section.density, p.lappet_length * 1e3);
 }
 
@@ -192,6 +209,9 @@ Parameters parse_command_line(int argc, char** argv) {
     else if (arg == "--elements") p.elements = parse_integer(arg, take_value());
     else if (arg == "--gamma") p.newmark_gamma = parse_number(arg, take_value());
     else if (arg == "--beta") p.newmark_beta = parse_number(arg, take_value());
+    else if (arg == "--integrator") p.integrator = take_value();
+    else if (arg == "--beam") p.beam = take_value();
+    else if (arg == "--rho-inf") p.rho_infinity = parse_number(arg, take_value());
     else if (arg == "--output") {
       p.output_directory = take_value();
       if (p.output_directory.empty()) throw InvalidParameter("--output = '': must be a directory name");
@@ -227,8 +247,12 @@ struct MagneticCouple {
 /// The tangent angle inside an element is the one the corotational element uses for its
 /// couples (chord angle plus the Hermite slope of the local end rotations), integrated with the
 /// same 5-point Gauss-Legendre rule, so E_mag is the potential of exactly the applied couple.
-template <class Field>
-double magnetic_energy(const Structure& s, const MagneticCouple<Field>& c, double t) {
+///
+/// Both elements take this angle field: the corotational one always, the updated-Lagrangian von
+/// Karman one at a committed state (its increment is then zero and its shape is the Hermite
+/// curve through the committed nodal tangents), which is where the history is sampled.
+template <class Element, class Field>
+double magnetic_energy(const Structure<Element>& s, const MagneticCouple<Field>& c, double t) {
   static constexpr std::array<double, 5> xg = {0.0469100770306680, 0.2307653449471585, 0.5,
                                                0.7692346550528415, 0.9530899229693320};
   static constexpr std::array<double, 5> wg = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444,
@@ -257,8 +281,9 @@ double magnetic_energy(const Structure& s, const MagneticCouple<Field>& c, doubl
 
 /// The lappet: `elements` corotational elements from the centre (0, 0) to the tip (L/2, 0),
 /// clamped at the centre (s_bar = 0).
-Structure make_lappet(const Parameters& p, int elements) {
-  Structure s = Structure::straight({0, 0}, {p.lappet_length, 0}, elements, p.section);
+template <class Element>
+Structure<Element> make_lappet(const Parameters& p, int elements) {
+  Structure<Element> s = Structure<Element>::straight({0, 0}, {p.lappet_length, 0}, elements, p.section);
   s.set_support(0, beam::Support::clamped);
   return s;
 }
@@ -276,12 +301,70 @@ struct Sample {
   int iterations = 0;
 };
 
-template <class Field>
-Sample sample(const Structure& s, const MagneticCouple<Field>& c, double t, int iterations) {
+template <class Element, class Field>
+Sample sample(const Structure<Element>& s, const MagneticCouple<Field>& c, double t, int iterations) {
   const Eigen::Index tip = s.node_count() - 1;
   const Vector2 x = s.node_position(tip);
   return {t, c.field.amplitude(t), x.x(), x.y(), s.node_rotation(tip), s.strain_energy(),
           s.kinetic_energy(), magnetic_energy(s, c, t), iterations};
+}
+
+/// Load increments of a static solve. The corotational element is exact for any increment; the
+/// updated-Lagrangian von Karman element converges to the elastica as increments shrink (about
+/// as 1/n^2: tip rotation off by 6.5e-3, 4.4e-4, 4e-5 rad with 10, 40, 160 increments in the
+/// --validate case), so it gets 40.
+template <class Element>
+constexpr int static_load_steps() {
+  return std::is_same_v<Element, beam::CorotationalBeam> ? 10 : 40;
+}
+
+/// The initial acceleration, M a = f_ext(t) - f_int(d) on the free dofs.
+///
+/// BeamStructure::initialize_acceleration() does this with its banded LDL^T, whose pivot test is
+/// relative to the largest diagonal entry, and that includes the 1 of each clamped dof's identity
+/// row. The von Karman element has no rotary inertia: its rotational mass entries are ~1e-15
+/// kg m here, so the library reports a singular mass. Until that is fixed in the library, fall back
+/// to a dense solve of the free block (once per run, outside the time loop).
+template <class Element, class Field>
+void initialize_acceleration(Structure<Element>& s, const MagneticCouple<Field>& c, double t) {
+  try {
+    s.initialize_acceleration(t);
+    return;
+  } catch (const SolverFailure&) {
+    if constexpr (std::is_same_v<Element, beam::CorotationalBeam>) throw;
+  }
+  const Eigen::Index n = s.dof_count();
+  Matrix M = Matrix::Zero(n, n);
+  Vector r = s.nodal_loads() - s.internal_force();
+  typename Element::element_vector fe;
+  typename Element::element_matrix ke, me;
+  const auto couple = [&](double arc, double theta) { return c(t, arc, theta); };
+  for (Eigen::Index e = 0; e < s.element_count(); ++e) {
+    fe.setZero();
+    ke.setZero();
+    me.setZero();
+    const typename Element::element_vector q = s.configuration().template segment<6>(3 * e);
+    s.element().add_distributed_couple(s.state(e), q, s.reference_arc_length(e), couple, fe, ke);
+    s.element().add_mass(s.state(e), me);
+    r.template segment<6>(3 * e) += fe;
+    M.template block<6, 6>(3 * e, 3 * e) += me;
+  }
+  std::vector<Eigen::Index> free;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!s.is_constrained(i)) free.push_back(i);
+  const auto nf = static_cast<Eigen::Index>(free.size());
+  Matrix Mf(nf, nf);
+  Vector rf(nf);
+  for (Eigen::Index a = 0; a < nf; ++a) {
+    rf(a) = r(free[a]);
+    for (Eigen::Index b = 0; b < nf; ++b) Mf(a, b) = M(free[a], free[b]);
+  }
+  const Eigen::LDLT<Matrix> ldlt(Mf);
+  if (ldlt.info() != Eigen::Success) throw SolverFailure("dense mass solve failed", t, s.step_count(), 0.0);
+  const Vector af = ldlt.solve(rf);
+  Vector a = Vector::Zero(n);
+  for (Eigen::Index k = 0; k < nf; ++k) a(free[k]) = af(k);
+  s.set_acceleration(a);
 }
 
 /// Newton tolerance of a transient step, relative to the largest element force (the couple's
@@ -293,11 +376,11 @@ constexpr double step_tolerance = 1e-8;
 
 /// steps transient steps of size dt from the structure's current time; obs(sample) after each
 /// (and once before the first). t = t0 + n dt, never accumulated.
-template <class Field, class Integrator, class Observer>
-void integrate(Structure& s, const MagneticCouple<Field>& c, const Integrator& integrator, double dt,
+template <class Element, class Field, class Integrator, class Observer>
+void integrate(Structure<Element>& s, const MagneticCouple<Field>& c, const Integrator& integrator, double dt,
                long steps, Observer&& obs) {
   const double t0 = s.time();
-  s.initialize_acceleration(t0);
+  initialize_acceleration(s, c, t0);
   obs(sample(s, c, t0, 0));
   for (long n = 0; n < steps; ++n) {
     const double t_n = t0 + static_cast<double>(n) * dt;
@@ -366,13 +449,21 @@ class MagneticLappet {
 
   int run() {
     print_parameters();
-    analyse_modes();
-    if (m_p.validate_only) return validate() ? 0 : 1;
-    solve_stroke();
-    return 0;
+    return m_p.beam == "corotational" ? run_with<beam::CorotationalBeam>() : run_with<beam::VonKarmanBeam>();
   }
 
  private:
+  template <class Element>
+  int run_with() {
+    analyse_modes<Element>();
+    if (m_p.validate_only) return validate<Element>() ? 0 : 1;
+    if (m_p.integrator == "newmark")
+      solve_stroke<Element>(time::Newmark(time::NewmarkParameters{m_p.newmark_gamma, m_p.newmark_beta}));
+    else
+      solve_stroke<Element>(time::GeneralizedAlpha(time::GeneralizedAlphaParameters{m_p.rho_infinity}));
+    return 0;
+  }
+
   void print_parameters() const {
     const auto& s = m_p.section;
     std::printf("magnetic_lappet: one jellyfishbot lappet in vacuum (Pramanik, Verstappen & Onck 2023)\n");
@@ -391,13 +482,19 @@ class MagneticLappet {
                 mp.tangential.m2);
     std::printf("    M_n = %g + %g sin(phi) + %g cos(phi) A/m\n", mp.normal.m0, mp.normal.m1, mp.normal.m2);
     std::printf("  support                     clamped at the body centre (s_bar = 0), in vacuum\n");
-    std::printf("  beam elements               %12d (corotational Euler-Bernoulli)\n", m_p.elements);
+    std::printf("  beam elements               %12d (%s)\n", m_p.elements,
+                m_p.beam == "corotational" ? "corotational Euler-Bernoulli"
+                                           : "updated-Lagrangian von Karman, the paper's Eq. 2");
     std::printf("  actuation frequency f_m     %12.6g Hz (JellyfishStroke, phases 30/48.3/21.7 %%)\n",
                 m_p.frequency);
     std::printf("  field range max - min       %12.6g T\n", m_p.field_range);
     std::printf("  cycles                      %12.6g\n", m_p.cycles);
     std::printf("  time step dt                %12.6g s\n", m_p.time_step);
-    std::printf("  Newmark gamma, beta         %12.6g, %g\n", m_p.newmark_gamma, m_p.newmark_beta);
+    if (m_p.integrator == "newmark")
+      std::printf("  time integrator             Newmark, gamma = %g, beta = %g (-)\n", m_p.newmark_gamma,
+                  m_p.newmark_beta);
+    else
+      std::printf("  time integrator             generalized-alpha, rho_infinity = %g (-)\n", m_p.rho_infinity);
     std::printf("  output directory            %s\n", m_p.output_directory.string().c_str());
   }
 
@@ -407,8 +504,9 @@ class MagneticLappet {
     return std::sqrt(youngs_modulus * s.second_moment() / (s.mass_per_length() * std::pow(length, 4)));
   }
 
+  template <class Element>
   void analyse_modes() {
-    const Structure lappet = make_lappet(m_p, m_p.elements);
+    const Structure<Element> lappet = make_lappet<Element>(m_p, m_p.elements);
     const Vector omega = lappet.natural_angular_frequencies(3);
     const double E = m_p.section.youngs_modulus;
     const double l = m_p.lappet_length;
@@ -454,7 +552,8 @@ class MagneticLappet {
   }
 
   // ---- the stroke run ---------------------------------------------------------------------------
-  void solve_stroke() {
+  template <class Element, class Integrator>
+  void solve_stroke(const Integrator& integrator) {
     const auto wall_start = std::chrono::steady_clock::now();
     namespace fs = std::filesystem;
     fs::create_directories(m_p.output_directory);
@@ -463,13 +562,13 @@ class MagneticLappet {
     sp.frequency = m_p.frequency;
     sp.field_range = m_p.field_range;
     const auto couple = make_couple(m_p, magnetics::JellyfishStroke(sp));
-    Structure lappet = make_lappet(m_p, m_p.elements);
+    Structure<Element> lappet = make_lappet<Element>(m_p, m_p.elements);
     lappet.set_distributed_couple(couple);
 
     // Start from rest in static equilibrium with the field at t = 0 (the glide level, B0 = -range/2),
     // so the run shows the stroke rather than the shock of switching the field on.
     lappet.set_time(0.0);
-    const beam::StaticSolution st = lappet.solve_static(10);
+    const beam::StaticSolution st = lappet.solve_static(static_load_steps<Element>());
     const Eigen::Index tip = lappet.node_count() - 1;
     std::printf("\nInitial state: static equilibrium under B0(0) = %.4g T (%d load steps, %d Newton iterations):\n",
                 couple.field.amplitude(0.0), st.load_steps, st.iterations);
@@ -481,7 +580,6 @@ class MagneticLappet {
     const double dt = m_p.time_step;
     const long steps = std::lround(m_p.cycles / (m_p.frequency * dt));
     const long steps_per_cycle = std::max(1L, std::lround(1.0 / (m_p.frequency * dt)));
-    const time::Newmark integrator(time::NewmarkParameters{m_p.newmark_gamma, m_p.newmark_beta});
 
     const fs::path csv_path = m_p.output_directory / "tip_history.csv";
     io::CsvWriter csv(csv_path, {"t", "B", "tip_x", "tip_y", "tip_rotation", "strain_energy",
@@ -580,6 +678,7 @@ class MagneticLappet {
     return ok;
   }
 
+  template <class Element>
   bool validate() {
     std::printf("\nValidation (fast checks against independent references):\n");
     const auto start = std::chrono::steady_clock::now();
@@ -602,9 +701,9 @@ class MagneticLappet {
     Eigen::Vector3d tip_static;
     {
       const auto couple = make_couple(m_p, magnetics::ConstantField(b_hold));
-      Structure lappet = make_lappet(m_p, m_p.elements);
+      Structure<Element> lappet = make_lappet<Element>(m_p, m_p.elements);
       lappet.set_distributed_couple(couple);
-      const beam::StaticSolution st = lappet.solve_static(10);
+      const beam::StaticSolution st = lappet.solve_static(static_load_steps<Element>());
       const Eigen::Index tip = lappet.node_count() - 1;
       tip_static << lappet.node_position(tip), lappet.node_rotation(tip);
       bool converged = false;
@@ -623,7 +722,7 @@ class MagneticLappet {
       fp.times = {0.0, 0.2};
       fp.values = {0.0, b_hold};
       const auto couple = make_couple(m_p, magnetics::PiecewiseLinearField(fp));
-      Structure lappet = make_lappet(m_p, m_p.elements);
+      Structure<Element> lappet = make_lappet<Element>(m_p, m_p.elements);
       lappet.set_distributed_couple(couple);
       const time::Newmark paper;  // gamma = 1, beta = 0.5
       Sample last;
@@ -646,7 +745,7 @@ class MagneticLappet {
       double h_end = 0;
       // max |H - H(0)| and the peak strain energy over 0.1 s with time step dt.
       const auto conservative_run = [&](double dt) {
-        Structure lappet = make_lappet(m_p, m_p.elements);
+        Structure<Element> lappet = make_lappet<Element>(m_p, m_p.elements);
         lappet.set_distributed_couple(couple);
         const time::Newmark trapezoidal(time::NewmarkParameters{0.5, 0.25});
         double drift = 0, peak_strain = 0, h0 = 0;
@@ -669,7 +768,7 @@ class MagneticLappet {
             "energy U + T + E_mag conserved within 1 % of the peak strain energy");
       double h0_d = 0, peak_d = 0;
       {
-        Structure lappet = make_lappet(m_p, m_p.elements);
+        Structure<Element> lappet = make_lappet<Element>(m_p, m_p.elements);
         lappet.set_distributed_couple(couple);
         const time::Newmark paper;
         bool first = true;
