@@ -30,6 +30,10 @@
 //     the vertical and across the body centre line (x < 0), where the real swimmer would meet
 //     its other lappet; no contact is modelled. The fluid is what tames this ringing.
 //
+// Options change the stroke (cycles, f_m, field range), the discretisation (dt, elements), the
+// integrator (Newmark gamma and beta, or generalized-alpha with rho_infinity) and the element
+// (corotational, or the paper's updated-Lagrangian von Karman beam, Eq. 2).
+//
 // `--validate` runs a fast subset that checks the model against independent references: the
 // first eigenfrequency against the closed form, the static equilibrium under a constant field
 // against a shooting solution of the magnetic elastica, the dissipative transient settling onto
@@ -248,9 +252,11 @@ struct MagneticCouple {
 /// couples (chord angle plus the Hermite slope of the local end rotations), integrated with the
 /// same 5-point Gauss-Legendre rule, so E_mag is the potential of exactly the applied couple.
 ///
-/// Both elements take this angle field: the corotational one always, the updated-Lagrangian von
-/// Karman one at a committed state (its increment is then zero and its shape is the Hermite
-/// curve through the committed nodal tangents), which is where the history is sampled.
+/// For the updated-Lagrangian von Karman element this is the Hermite curve through the nodal
+/// tangents at a committed state (where the history is sampled), which is how that element
+/// describes its committed shape. Its energy balance (check 3a) fails by about 2 % of the peak
+/// strain energy whatever dt; without any field its U + T alone drifts by 0.5 % in a free
+/// vibration of 0.85 mm tip amplitude (corotational: 0.01 %), so the drift is the element's.
 template <class Element, class Field>
 double magnetic_energy(const Structure<Element>& s, const MagneticCouple<Field>& c, double t) {
   static constexpr std::array<double, 5> xg = {0.0469100770306680, 0.2307653449471585, 0.5,
@@ -279,7 +285,7 @@ double magnetic_energy(const Structure<Element>& s, const MagneticCouple<Field>&
   return energy;
 }
 
-/// The lappet: `elements` corotational elements from the centre (0, 0) to the tip (L/2, 0),
+/// The lappet: `elements` elements from the centre (0, 0) to the tip (L/2, 0),
 /// clamped at the centre (s_bar = 0).
 template <class Element>
 Structure<Element> make_lappet(const Parameters& p, int elements) {
@@ -322,8 +328,8 @@ constexpr int static_load_steps() {
 ///
 /// BeamStructure::initialize_acceleration() does this with its banded LDL^T, whose pivot test is
 /// relative to the largest diagonal entry, and that includes the 1 of each clamped dof's identity
-/// row. The von Karman element has no rotary inertia: its rotational mass entries are ~1e-15
-/// kg m here, so the library reports a singular mass. Until that is fixed in the library, fall back
+/// row. The von Karman element has no rotary inertia: its rotational mass entries are about 1e-15
+/// kg m^2 per metre of depth here, so the library reports a singular mass. Until that is fixed in the library, fall back
 /// to a dense solve of the free block (once per run, outside the time loop).
 template <class Element, class Field>
 void initialize_acceleration(Structure<Element>& s, const MagneticCouple<Field>& c, double t) {
@@ -368,8 +374,8 @@ void initialize_acceleration(Structure<Element>& s, const MagneticCouple<Field>&
 }
 
 /// Newton tolerance of a transient step, relative to the largest element force (the couple's
-/// nodal forces, ~A M B). Not the structure's default 1e-10: rounding in the corotational chord
-/// angle leaves a residual floor growing like EI eps |x| / L0^3 (measured about 5e-11 of the scale
+/// nodal forces, ~A M B). Not the structure's default 1e-10: rounding leaves a residual floor
+/// that grows with refinement, apparently from the chord angle, like EI eps |x| / L0^3 (measured about 5e-11 of the scale
 /// with 50 elements on the lappet, 3e-10 with 100, 4e-9 with 200, which is why --elements stops
 /// at 200); 1e-8 of a 2e-2 N scale is far below the loads that matter.
 constexpr double step_tolerance = 1e-8;
