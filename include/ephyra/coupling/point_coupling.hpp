@@ -71,12 +71,16 @@ struct CouplingOptions {
   /// residual <= tolerance x the velocity scale (largest |V|, |P x0|, |G v|).
   double tolerance = 1e-10;
   int max_iterations = 30;
+  /// Also accepted: a residual below this that no longer halves per iteration (the round-off
+  /// floor of the beam residual, about EA x 1e-16 against a tiny load, e.g. a ramp's start).
+  double stagnation_tolerance = 1e-7;
   /// Influence columns to reserve at the first step (0: grow on demand).
   std::size_t reserve_columns = 0;
 
   void validate() const {
     require_in_open_closed("coupling.tolerance", tolerance, 0.0, 1e-2);
     require_at_least("coupling.max_iterations", max_iterations, 1);
+    require_in_range("coupling.stagnation_tolerance", stagnation_tolerance, tolerance, 1e-2);
   }
 };
 
@@ -339,6 +343,12 @@ class SchurPointCoupling {
     const index_type m = m_lambda.size();
     const auto np = points.size();
     double residual = std::numeric_limits<double>::infinity();
+    // Also converged when the last correction is below tolerance relative to the iterate
+    // (then the loop re-evaluates once at the final iterate and stops): the beam residual
+    // has a round-off floor of about EA x machine epsilon, which a tiny load cannot beat.
+    // Or when the residual is below stagnation_tolerance and stopped halving (its floor).
+    bool small_correction = false;
+    double previous_residual = std::numeric_limits<double>::infinity();
     for (int it = 0;; ++it) {
       if (HasBeam || it == 0) {  // prescribed points do not move during the iteration
         update_points<HasBeam>(beam, w, points, t_new);
@@ -373,7 +383,9 @@ class SchurPointCoupling {
       m_diag.iterations = it;
       if (!std::isfinite(residual))
         throw SolverFailure("coupling Newton: non-finite residual", t_new, step_number, residual);
-      if (residual <= m_options.tolerance) break;
+      const bool stagnated = residual <= m_options.stagnation_tolerance && residual > 0.5 * previous_residual;
+      if (residual <= m_options.tolerance || small_correction || stagnated) break;
+      previous_residual = residual;
       if (it == m_options.max_iterations)
         throw SolverFailure("coupling Newton did not converge in " + std::to_string(m_options.max_iterations) +
                                 " iterations",
@@ -423,11 +435,14 @@ class SchurPointCoupling {
                             "coupling/point_coupling.hpp), or use PenaltyCoupling",
                             t_new, step_number, residual);
       m_lambda += m_dlambda;
+      small_correction = m_dlambda.lpNorm<Eigen::Infinity>() <= m_options.tolerance * m_lambda.lpNorm<Eigen::Infinity>();
       if constexpr (HasBeam) {
         // dv = -J^{-1}(r_1 + G^T dlambda) = -(y + Z dlambda)
         m_dv.noalias() = m_z * m_dlambda;
         m_dv += m_y;
         m_v -= m_dv;
+        small_correction = small_correction &&
+                           m_dv.lpNorm<Eigen::Infinity>() <= m_options.tolerance * m_v.lpNorm<Eigen::Infinity>();
       }
     }
 
