@@ -80,14 +80,27 @@ void kovasznay_rates() {
   p.density = 1.0;
   p.viscosity = k.nu;
   Errors e[3];
+  Vector previous_u;  // nested iteration: each grid starts from the coarser solution
+  fluid::RectilinearGrid previous_grid;
   const int base[2] = {12, 16};
   for (int r = 0; r < 3; ++r) {
     const int m = 1 << r;
     // Domain [-0.5, 1] x [-0.5, 1.5] (validation.md); 12 x 16, 24 x 32, 48 x 64 elements
     // (a coarser 6 x 8 start is pre-asymptotic for the pressure: rate 2.4).
     fluid::TaylorHoodFluid f(fluid::RectilinearGrid::uniform(-0.5, 1.0, base[0] * m, -0.5, 1.5, base[1] * m), bc, p);
+    if (r > 0) {
+      fluid::TaylorHoodFluid coarse(previous_grid, bc, p);
+      coarse.set_initial_state(0.0, previous_u, Vector::Zero(previous_u.size()));
+      Vector u0(f.num_velocity_dofs());
+      for (int j = 0; j < f.velocity_nodes_y(); ++j)
+        for (int i = 0; i < f.velocity_nodes_x(); ++i)
+          u0.segment<2>(2 * f.velocity_node(i, j)) = coarse.interpolate_velocity(f.node_position(i, j));
+      f.set_initial_state(0.0, u0, Vector::Zero(u0.size()));
+    }
     const int iterations = f.solve_steady({1e-11, 30});
-    EPHYRA_CHECK(iterations <= 10);  // Newton: quadratic convergence from the Stokes guess
+    previous_u = f.velocity();
+    previous_grid = f.grid();
+    EPHYRA_CHECK(iterations <= 8);  // Newton converges quadratically
     e[r] = kovasznay_errors(f, k);
     std::cout << "Kovasznay h/" << m << ": |u-uh|_L2 = " << e[r].u_l2 << ", |u-uh|_H1 = " << e[r].u_h1
               << ", |p-ph|_L2 = " << e[r].p_l2 << " (" << iterations << " Newton iterations)\n";

@@ -413,7 +413,8 @@ class BasicTaylorHoodFluid {
       for (const auto& c : m_constraints) filtered.emplace_back(static_cast<int>(c.dof), static_cast<int>(c.dof), 1.0);
       SparseMatrix jac(m_n, m_n);
       jac.setFromTriplets(filtered.begin(), filtered.end());
-      lu.compute(jac);
+      if (it == 1) lu.analyzePattern(jac);  // the pattern is the same every iteration
+      lu.factorize(jac);
       if (lu.info() != Eigen::Success) throw SolverFailure("TaylorHoodFluid::solve_steady: LU failed", m_time, static_cast<std::size_t>(it), residual.norm());
       const Vector delta = lu.solve(-residual);
       x += delta;
