@@ -4,6 +4,7 @@
 # and its output, with runs of white space made single blanks (CMake wraps long
 # messages), matches the regex EXPECT.
 # ARGS separates configure arguments with '|' (a ';' would split the add_test command).
+cmake_minimum_required(VERSION 3.20)
 string(REPLACE "|" ";" args "${ARGS}")
 file(REMOVE_RECURSE "${BINARY_DIR}")
 set(generator_args)
