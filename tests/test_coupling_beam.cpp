@@ -140,7 +140,17 @@ void energy_balance() {
     std::swap(g_old, g_new);
     f_old = f_new;
     v_tip_old = v_tip;
-    if (n == steps / 2) columns_after_half = lm.cached_columns();
+    if (n == steps / 2) {
+      columns_after_half = lm.cached_columns();
+      std::cout << "  Newton residuals at step " << n + 1 << ":";
+      for (int k = 0; k <= d.iterations; ++k) std::cout << " " << d.residual_history[static_cast<std::size_t>(k)];
+      std::cout << "\n";
+      // contraction at least x100 per iteration until the round-off floor (the omitted dP/dX
+      // term, c_d |grad u| ~ 1e-3 here, bounds the rate; see coupling/point_coupling.hpp)
+      for (int k = 1; k <= d.iterations; ++k)
+        if (d.residual_history[static_cast<std::size_t>(k)] > 1e-9)
+          EPHYRA_CHECK(d.residual_history[static_cast<std::size_t>(k)] < 1e-2 * d.residual_history[static_cast<std::size_t>(k - 1)]);
+    }
   }
   const double e_beam = b.kinetic_energy() + b.strain_energy();
   const double balance = work - (e_beam + ke_fluid + dissipated);

@@ -22,24 +22,31 @@
 // one per newly touched fluid dof (InfluenceCache), never a refactorisation.
 //
 // The Jacobian omits dP/dX (the motion of the points through the fluid field during the
-// iteration): that term is c_d grad u(X) G, c_d = beta dt / gamma, i.e. the velocity
-// change across the distance a point moves in one step. It is small against the identity
-// G whenever dt |grad u| << 1 (a CFL-like number), so Newton stays contractive with a
-// factor about c_d |grad u| (the iteration counts in test_coupling_beam show it); P and S
-// are nonetheless re-evaluated at every iterate's positions, so the converged step is the
-// exact discrete problem at the end-of-step positions, not a linearisation of it. Exact
-// dP/dX would need the stencil's spatial derivative, which the fluid slot does not expose.
+// iteration): that term is c_d grad u(X) G, c_d = beta dt / gamma, i.e. the velocity change
+// across the distance a point moves in one step. It is small against the identity in G
+// whenever dt |grad u| << 1 (a CFL-like number), so the iteration converges linearly with
+// a factor of about c_d |grad u| instead of quadratically: measured on the lappet of
+// test_coupling_beam, residuals 2.6e-2, 3.2e-5, 1.4e-8, 1.8e-11 (a factor ~1e-3 per
+// iteration, 3.5 iterations per step on average). P and S are re-evaluated at every
+// iterate's positions, so the converged step solves the exact discrete problem at the
+// end-of-step positions; only the rate of getting there is affected. Exact dP/dX would need
+// the stencil's spatial derivative, which the fluid slot does not expose.
 //
-// Multiplier-point rule (evidence: test_coupling_points, the "points per element" study).
-// Collocating u(X) = V at more points than the local Q2 velocity space can honour makes S
-// nearly singular and the multipliers oscillate from point to point while the drag stays
-// put. With points along a line, about one to two points per fluid element width keep S
-// well conditioned (relative smallest eigenvalue stays ~1e-3 or more) and lambda smooth;
-// four or more per element drive the smallest eigenvalue toward round-off and lambda
-// alternates in sign. For a beam with finer elements than the fluid, collocate every k-th
-// node (ImmersedPointSet::add_beam_nodes(first, last, k)) with k = ceil(2 h_beam_spacing ...)
-// chosen so that the point spacing is 0.5-1 fluid element width; the nodes between feel
-// the fluid only through the elastic beam (the forces are lumped at the collocated nodes).
+// Multiplier-point rule: about TWO points per fluid element width, never more than the
+// local Q2 velocity nodes. Evidence (test_coupling_rigid, a plate on the element edge x = 0,
+// h = 1/16 mm; drag in N/m, lambda_min/lambda_max of S):
+//     0.5 points/element: drag 1.46e-3, 0.46      (fluid leaks between the points)
+//     1                 : drag 2.30e-3, 0.27      (still leaks: 44 % below the sealed drag)
+//     2                 : drag 4.10e-3, 0.071     (a point on every Q2 node of the edge: sealed)
+//     4                 : S singular (rank P <= 2 x 17 edge nodes < 66 multipliers): the
+//                         multiplier coupling throws SolverFailure; the penalty (S + I/kappa)
+//                         still solves and gives 4.0999e-3.
+// A towed cylinder with two points per element width of arc converges at order 2.1
+// (test_coupling_obstacle); a beam with nodes every h/2 couples cleanly (test_coupling_beam).
+// For a beam finer than that, collocate every k-th node (ImmersedPointSet::add_beam_nodes(
+// first, last, k)) so the point spacing is about h/2; the nodes between then feel the fluid
+// through the beam only (the forces are lumped at the collocated nodes), or place points
+// between nodes with add_beam_point (velocity interpolated linearly between two nodes).
 // ---------------------------------------------------------------------------------------
 #pragma once
 
@@ -98,6 +105,8 @@ struct CouplingDiagnostics {
   std::size_t cache_bytes = 0;     ///< memory of the influence cache
   int fluid_solves = 0;            ///< back-solves of this step (2 + new_columns)
   int beam_solves = 0;             ///< banded beam back-solves of this step
+  /// Relative Newton residual after 0, 1, ... iterations (the first 32 entries are kept).
+  std::array<double, 32> residual_history{};
 };
 
 namespace detail {
@@ -381,6 +390,7 @@ class SchurPointCoupling {
       residual = std::max(rel_b, rel_c);
       m_diag.residual = residual;
       m_diag.iterations = it;
+      if (it < static_cast<int>(m_diag.residual_history.size())) m_diag.residual_history[static_cast<std::size_t>(it)] = residual;
       if (!std::isfinite(residual))
         throw SolverFailure("coupling Newton: non-finite residual", t_new, step_number, residual);
       const bool stagnated = residual <= m_options.stagnation_tolerance && residual > 0.5 * previous_residual;
