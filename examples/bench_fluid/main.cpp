@@ -28,7 +28,7 @@ using namespace ephyra;
 namespace {
 
 struct Row {
-  double assembly, factorisation, solve, step, residual;
+  double assembly, factorisation, solve, step, residual, cold;
   double megabytes;
   index_type dofs;
 };
@@ -60,6 +60,11 @@ Row run(int cells, fluid::TaylorHoodParameters par, int repeats, const Integrato
   bc.top = fluid::BoundaryCondition::traction_free();
   fluid::TaylorHoodFluid f(bench_grid(cells), bc, par);
   f.set_frame_velocity(Vector2(0.0, 2e-3));
+  // Set up twice and report the second: the first also pays the kernel's first touch of
+  // freshly mapped pages (system time, about 2-4x the factorisation itself on this
+  // machine), which would make whichever solver runs first in a process look slow.
+  f.setup(integrator, 1e-4);
+  const double cold = f.setup_timings().assembly + f.setup_timings().factorisation;
   f.setup(integrator, 1e-4);
   // start from a swirling flow (a few mm/s) so that convection and solves work on real data
   Vector u0(f.num_velocity_dofs());
@@ -75,6 +80,7 @@ Row run(int cells, fluid::TaylorHoodParameters par, int repeats, const Integrato
   row.assembly = f.setup_timings().assembly;
   row.factorisation = f.setup_timings().factorisation;
   row.megabytes = static_cast<double>(f.factor_bytes()) / (1024.0 * 1024.0);
+  row.cold = cold;
   f.advance(3);  // warm up, non-trivial history
   Vector x(f.num_dofs());
   Vector b = f.begin_step(f.time());
@@ -87,14 +93,14 @@ Row run(int cells, fluid::TaylorHoodParameters par, int repeats, const Integrato
 }
 
 void print_header() {
-  std::printf("%-8s %-24s %9s %10s %10s %10s %10s %9s %10s\n", "unknowns", "solver", "assemb(s)", "factor(s)",
-              "solve(ms)", "step(ms)", "step/solve", "factorMB", "residual");
+  std::printf("%-8s %-26s %9s %9s %10s %9s %9s %10s %9s %9s\n", "unknowns", "solver", "assemb(s)", "factor(s)",
+              "cold(s)", "solve(ms)", "step(ms)", "step/solve", "factorMB", "residual");
 }
 
 void print(const Row& r, const std::string& name) {
-  std::printf("%-8lld %-24s %9.3f %10.3f %10.2f %10.2f %10.2f %9.1f %10.1e\n", static_cast<long long>(r.dofs),
-              name.c_str(), r.assembly, r.factorisation, 1e3 * r.solve, 1e3 * r.step, r.step / r.solve, r.megabytes,
-              r.residual);
+  std::printf("%-8lld %-26s %9.3f %9.3f %10.3f %9.2f %9.2f %10.2f %9.1f %9.1e\n", static_cast<long long>(r.dofs),
+              name.c_str(), r.assembly, r.factorisation, r.cold, 1e3 * r.solve, 1e3 * r.step, r.step / r.solve,
+              r.megabytes, r.residual);
 }
 
 }  // namespace
@@ -113,7 +119,8 @@ int main(int argc, char** argv) {
       return a == "--help" ? 0 : 1;
     }
   }
-  std::cout << "times are processor seconds (std::clock), single thread\n";
+  std::cout << "times are processor seconds (std::clock), single thread; assemb/factor: second set-up,\n"
+               "cold: assembly + factorisation of the first set-up in the process (page first-touch included)\n";
   std::cout << "fluid: mu = 0.1 Pa s, rho_f = 1500 kg/m^3, dt = 1e-4 s, Newmark gamma = 1, domain 2.5 x 4 mm (half)\n";
   if (validate) {
     fluid::TaylorHoodParameters par;
