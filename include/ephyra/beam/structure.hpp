@@ -108,6 +108,7 @@ class BeamStructure {
     m_support.assign(reference_nodes.size(), Support::free);
     m_constrained.assign(static_cast<std::size_t>(dofs_per_node * n), 0);
     m_distributed_force.assign(m_states.size(), Vector2::Zero());
+    m_element_mass.assign(m_states.size(), element_matrix::Zero());
     const Eigen::Index ndof = dofs_per_node * n;
     m_state.resize(ndof);
     for (Eigen::Index i = 0; i < n; ++i) m_state.d.segment<2>(3 * i) = reference_nodes[i];
@@ -355,6 +356,12 @@ class BeamStructure {
     m_weights = w;
     m_t_n = t_n;
     integrator.predict_second_order(w, m_state.d, m_state.v, m_state.a, m_d_hat, m_a_hat);
+    // element masses are constant within a step (they may change at commit, e.g. in an
+    // updated-Lagrangian frame): compute them once here
+    for (Eigen::Index e = 0; e < element_count(); ++e) {
+      m_element_mass[e].setZero();
+      m_element.add_mass(m_states[e], m_element_mass[e]);
+    }
   }
 
   /// \brief Residual of the velocity-form balance at the velocity guess v_new (overwrites):
@@ -486,7 +493,7 @@ class BeamStructure {
     m_inertia.setZero();
     if (J) J->set_zero();
     element_vector fi, fx;
-    element_matrix ke, me;
+    element_matrix ke;
     const auto couple = [&](double s, double th) {
       DistributedCouple c = m_couple(t, s, th);
       c.couple *= lambda;
@@ -506,8 +513,7 @@ class BeamStructure {
       m_f_int.template segment<6>(o) += fi;
       m_f_ext.template segment<6>(o) += fx;
       if (inertia || (J && mass_coef != 0.0)) {
-        me.setZero();
-        m_element.add_mass(m_states[e], me);
+        const element_matrix& me = m_element_mass[e];  // cached by begin_step
         if (inertia) m_inertia.template segment<6>(o).noalias() += me * m_a_eval.template segment<6>(o);
         if (J) ke = stiffness_coef * ke + mass_coef * me;
       } else if (J) {
@@ -599,6 +605,7 @@ class BeamStructure {
   std::vector<Support> m_support;
   std::vector<char> m_constrained;
   std::vector<Vector2> m_distributed_force;
+  std::vector<element_matrix> m_element_mass;
   Vector m_nodal_load;
   couple_function m_couple;
   time::SecondOrderState m_state;

@@ -100,10 +100,11 @@ class VonKarmanBeam {
     element_vector fl = element_vector::Zero();
     const double L = st.committed_length;
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
-    const Membrane mem = membrane(st, dl);
+    const Strains es = strains(st, dl);
+    const Membrane mem = membrane(es);
     fl.noalias() += (L * (st.axial_force + EA * mem.strain)) * mem.b_strain;
     for (int g = 0; g < Rule::size; ++g) {
-      const Strain e = strain(st, dl, g);
+      const Strain& e = es[g];
       const double M = st.bending_moment[g] + EI * e.curvature;
       fl.noalias() += (Rule::weights[g] * L * M) * e.b_curvature;
     }
@@ -116,11 +117,12 @@ class VonKarmanBeam {
     element_matrix kl = element_matrix::Zero();
     const double L = st.committed_length;
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
-    const Membrane mem = membrane(st, dl);
+    const Strains es = strains(st, dl);
+    const Membrane mem = membrane(es);
     const double N = st.axial_force + EA * mem.strain;
     kl.noalias() += (L * EA) * mem.b_strain * mem.b_strain.transpose();
     for (int g = 0; g < Rule::size; ++g) {
-      const Strain e = strain(st, dl, g);
+      const Strain& e = es[g];
       const double w = Rule::weights[g] * L;
       kl.noalias() += (w * N) * e.b_slope * e.b_slope.transpose();
       kl.noalias() += (w * EI) * e.b_curvature * e.b_curvature.transpose();
@@ -151,10 +153,11 @@ class VonKarmanBeam {
   [[nodiscard]] double strain_energy(const element_state& st, const element_vector& q) const {
     const element_vector dl = local_increment(st, q);
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
-    const double N = st.axial_force + EA * membrane(st, dl).strain;
+    const Strains es = strains(st, dl);
+    const double N = st.axial_force + EA * membrane(es).strain;
     double energy = st.committed_length * 0.5 * N * N / EA;
     for (int g = 0; g < Rule::size; ++g) {
-      const Strain e = strain(st, dl, g);
+      const Strain& e = es[g];
       const double M = st.bending_moment[g] + EI * e.curvature;
       energy += Rule::weights[g] * st.committed_length * 0.5 * M * M / EI;
     }
@@ -198,8 +201,9 @@ class VonKarmanBeam {
   void commit(element_state& st, const element_vector& q) const {
     const element_vector dl = local_increment(st, q);
     const double EA = st.section.axial_stiffness(), EI = st.section.bending_stiffness();
-    st.axial_force += EA * membrane(st, dl).strain;
-    for (int g = 0; g < Rule::size; ++g) st.bending_moment[g] += EI * strain(st, dl, g).curvature;
+    const Strains es = strains(st, dl);
+    st.axial_force += EA * membrane(es).strain;
+    for (int g = 0; g < Rule::size; ++g) st.bending_moment[g] += EI * es[g].curvature;
     const Vector2 d(q(3) - q(0), q(4) - q(1));
     const Vector2& e0 = st.committed_direction;
     st.committed_angle += std::atan2(e0.x() * d.y() - e0.y() * d.x(), e0.dot(d));
@@ -219,6 +223,8 @@ class VonKarmanBeam {
     element_vector b_slope, b_axial, b_curvature;  // d(v')/dq_l, d(eps0)/dq_l, d(kappa)/dq_l
   };
 
+  using Strains = std::array<Strain, Rule::size>;
+
   struct Membrane {
     double strain;           // element mean of eps0
     element_vector b_strain; // its derivative d/dq_l
@@ -228,12 +234,11 @@ class VonKarmanBeam {
   // shallow arch): a linear u cannot balance the quartic v'^2/2 pointwise, and the pointwise
   // strain locks the slender element (measured: tip deflection 3.6x too small at L/h = 1000,
   // 40 elements, lambda = 1). The mean keeps N constant per element, as equilibrium demands.
-  static Membrane membrane(const element_state& st, const element_vector& dl) {
+  static Membrane membrane(const Strains& es) {
     Membrane m{0.0, element_vector::Zero()};
     for (int g = 0; g < Rule::size; ++g) {
-      const Strain e = strain(st, dl, g);
-      m.strain += Rule::weights[g] * e.axial;
-      m.b_strain.noalias() += Rule::weights[g] * e.b_axial;
+      m.strain += Rule::weights[g] * es[g].axial;
+      m.b_strain.noalias() += Rule::weights[g] * es[g].b_axial;
     }
     return m;
   }
@@ -265,18 +270,32 @@ class VonKarmanBeam {
     const double xi = Rule::points[g];
     const double L = st.committed_length;
     Strain e;
-    e.b_slope << 0, Hermite::d1(xi) / L, Hermite::d2(xi), 0, Hermite::d3(xi) / L, Hermite::d4(xi);
-    e.b_curvature << 0, Hermite::dd1(xi) / (L * L), Hermite::dd2(xi) / L, 0, Hermite::dd3(xi) / (L * L),
-        Hermite::dd4(xi) / L;
-    element_vector b_u;
-    b_u << -1.0 / L, 0, 0, 1.0 / L, 0, 0;
+    e.b_slope.setZero();
+    e.b_slope(1) = Hermite::d1(xi) / L;
+    e.b_slope(2) = Hermite::d2(xi);
+    e.b_slope(4) = Hermite::d3(xi) / L;
+    e.b_slope(5) = Hermite::d4(xi);
+    e.b_curvature.setZero();
+    e.b_curvature(1) = Hermite::dd1(xi) / (L * L);
+    e.b_curvature(2) = Hermite::dd2(xi) / L;
+    e.b_curvature(4) = Hermite::dd3(xi) / (L * L);
+    e.b_curvature(5) = Hermite::dd4(xi) / L;
     e.initial_slope = Hermite::d2(xi) * st.committed_slope[0] + Hermite::d4(xi) * st.committed_slope[1];
     e.slope = e.b_slope.dot(dl);
-    e.axial = b_u.dot(dl) + e.initial_slope * e.slope + 0.5 * e.slope * e.slope;
+    e.axial = (dl(3) - dl(0)) / L + e.initial_slope * e.slope + 0.5 * e.slope * e.slope;
     e.curvature = e.b_curvature.dot(dl);
-    e.b_axial = b_u + (e.initial_slope + e.slope) * e.b_slope;
+    e.b_axial = (e.initial_slope + e.slope) * e.b_slope;
+    e.b_axial(0) -= 1.0 / L;
+    e.b_axial(3) += 1.0 / L;
     return e;
   }
+
+  static Strains strains(const element_state& st, const element_vector& dl) {
+    Strains es;
+    for (int g = 0; g < Rule::size; ++g) es[g] = strain(st, dl, g);
+    return es;
+  }
+
 };
 
 }  // namespace ephyra::beam
