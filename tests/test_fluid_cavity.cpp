@@ -32,7 +32,7 @@ int main() {
   std::vector<double> lines(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) lines[static_cast<std::size_t>(i)] = 0.5 * (1.0 - std::cos(std::numbers::pi * i / n));
   fluid::TaylorHoodFluid f(fluid::RectilinearGrid(lines, lines), bc, par);
-  const double dt = 0.01;  // convective CFL on the finest cell about 0.7
+  const double dt = 0.01;  // convective CFL about 1 on the finest cells under the lid
   f.setup(time::Newmark{}, dt);  // the paper's gamma = 1: dissipative, robust toward steady state
   Vector previous = f.velocity();
   int steps = 0;

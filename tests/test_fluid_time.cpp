@@ -2,7 +2,8 @@
 // flow u = g(t) 4 y (1 - y) with the body force that makes it exact. Its spatial shape
 // lies in the Q2 space, so the semi-discrete solution is exact and the whole error is the
 // integrator's: first order for Newmark gamma = 1, second order for gamma = 1/2 and for
-// generalized-alpha (validation.md, "Time integration").
+// generalized-alpha (validation.md, "Time integration"). Then the same orders with the
+// explicit convection active (self-convergence on a spinning-up cavity).
 // ctest-labels: unit;fluid
 #include <cmath>
 #include <iostream>
@@ -68,6 +69,37 @@ void check_order(const char* name, const Integrator& integrator, double expected
   EPHYRA_CHECK(e[2] > 1e-13);  // a real time error is being measured, not round-off
 }
 
+// The explicit, extrapolated convection keeps the integrator's order: a cavity at Re = 100
+// spun up by a smoothly started lid, observed order from the differences of runs with
+// dt, dt/2, dt/4, dt/8 on the same grid (the spatial error is common to all and cancels).
+template <class Integrator>
+void check_convective_order(const char* name, const Integrator& integrator, double expected) {
+  auto run = [&](int steps) {
+    const double T = 0.5;
+    fluid::TaylorHoodParameters par;
+    par.density = 1.0;
+    par.viscosity = 0.01;
+    fluid::BoundaryConditions bc;
+    bc.left = bc.right = bc.bottom = BoundaryCondition::no_slip();
+    bc.top = BoundaryCondition::velocity([](double, double, double t, const Vector2&) {
+      const double s = std::sin(0.5 * 3.141592653589793 * std::min(t, 1.0));
+      return Vector2(s * s, 0.0);
+    });
+    fluid::TaylorHoodFluid f(fluid::RectilinearGrid::uniform(0, 1, 8, 0, 1, 8), bc, par);
+    f.setup(integrator, T / steps);
+    f.advance(static_cast<std::size_t>(steps));
+    return Vector(f.velocity());
+  };
+  // differences of successive halvings: |u_dt - u_dt/2| = C dt^p (1 - 2^-p), ratio 2^p
+  const Vector u25 = run(25), u50 = run(50), u100 = run(100), u200 = run(200);
+  const double e[3] = {(u25 - u50).lpNorm<Eigen::Infinity>(), (u50 - u100).lpNorm<Eigen::Infinity>(),
+                       (u100 - u200).lpNorm<Eigen::Infinity>()};
+  const double r1 = std::log2(e[0] / e[1]), r2 = std::log2(e[1] / e[2]);
+  std::cout << name << " with convection: successive differences " << e[0] << ", " << e[1] << ", " << e[2]
+            << "; observed orders " << r1 << ", " << r2 << "\n";
+  EPHYRA_CHECK_NEAR(r2, expected, 0.2);
+}
+
 }  // namespace
 
 int main() {
@@ -75,5 +107,8 @@ int main() {
   check_order("Newmark gamma = 1/2, beta = 1/4", time::Newmark({0.5, 0.25}), 2.0);
   check_order("generalized-alpha rho_inf = 0.8", time::GeneralizedAlpha{}, 2.0);
   check_order("generalized-alpha rho_inf = 0.3", time::GeneralizedAlpha({0.3}), 2.0);
+  check_convective_order("Newmark gamma = 1 (paper)", time::Newmark{}, 1.0);
+  check_convective_order("Newmark gamma = 1/2, beta = 1/4", time::Newmark({0.5, 0.25}), 2.0);
+  check_convective_order("generalized-alpha rho_inf = 0.8", time::GeneralizedAlpha{}, 2.0);
   return ephyra::test::report();
 }

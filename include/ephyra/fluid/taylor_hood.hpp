@@ -82,10 +82,15 @@ enum class ConvectionMode { navier_stokes, stokes };
 /// \brief Sparse direct solver of the saddle-point operator.
 ///
 /// - `ldlt_amd`: SimplicialLDLT, AMD ordering, on the quasi-definite regularisation
-///   (pressure scaled, -eps on the pressure diagonal). The default: see bench_fluid.
+///   (pressure scaled, -eps on the pressure diagonal, pressure pivots deferred). The
+///   default, on the evidence of bench_fluid (36 k unknowns, processor time on the shared
+///   2-core machine): factor 0.22 s, back-solve 6.5 ms, 36 MB, residual 6e-14.
 /// - `ldlt_nested_dissection`: the same LDL^T with a geometric nested-dissection
-///   ordering of the tensor grid (detail::nested_dissection_ordering).
-/// - `sparse_lu`: SparseLU (COLAMD) on the exact (unregularised) operator.
+///   ordering of the tensor grid (detail::nested_dissection_ordering): factorises as
+///   fast (0.21 s) but its factor is 24 % larger and the back-solve, which dominates a
+///   run, 35 % slower (8.9 ms).
+/// - `sparse_lu`: SparseLU (COLAMD) on the exact (unregularised) operator: 2.8 s,
+///   25 ms, 334 MB, residual 7e-13.
 enum class FluidLinearSolver { ldlt_amd, ldlt_nested_dissection, sparse_lu };
 
 inline std::string_view solver_name(FluidLinearSolver s) {
