@@ -9,6 +9,7 @@
 // with decaying multipliers; Newton iterations of the coupled step are reported and bounded.
 // ctest-labels: unit;coupling
 // ctest-timeout: 300
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <iomanip>
@@ -205,11 +206,60 @@ void quasi_static_limit() {
   EPHYRA_CHECK(std::abs(tip_static.y()) > 0.1 * beam_length);
 }
 
+// Every node of a 32-element beam is 4 points per fluid element width on the grid line
+// y = 0: more multipliers than the edge's Q2 velocity nodes. S is singular; the beam's own
+// mobility G J^-1 G^T keeps the Schur complement solvable, but the multipliers then carry
+// an arbitrary null-space pattern that alternates in sign from node to node. Collocating
+// every second node (the rule: two per element width) gives a regular S and smooth forces.
+struct CollocationResult {
+  double constraint = 0, eig_ratio = 0, max_lambda = 0;
+  int sign_changes = 0, points = 0;
+};
+
+void over_collocation() {
+  const double dt = 1e-3;
+  const time::Newmark integrator;
+  auto run = [&](Eigen::Index stride) {
+    fluid::StokesFluid f = make_fluid();
+    f.setup(integrator, dt);
+    Structure b = Structure::straight(Vector2(0, 0), Vector2(beam_length, 0), 32, beam::BeamSection{});
+    b.set_support(0, beam::Support::clamped);
+    coupling::ImmersedPointSet pts;
+    pts.add_beam_nodes(0, 32, stride);
+    coupling::LagrangeMultiplierCoupling lm;
+    CollocationResult r;
+    for (int n = 0; n < 5; ++n) {
+      b.set_nodal_load(32, Vector2(0.0, load((n + 1) * dt)));
+      r.constraint = std::max(r.constraint, lm.step(f, b, integrator, pts, n * dt, dt).relative_constraint_residual);
+    }
+    const Vector& l = lm.multipliers();
+    r.points = static_cast<int>(l.size() / 2);
+    for (int i = 1; i < r.points; ++i) {
+      if (l[2 * i + 1] * l[2 * i - 1] < 0) ++r.sign_changes;
+      r.max_lambda = std::max(r.max_lambda, std::abs(l[2 * i + 1]));
+    }
+    Eigen::SelfAdjointEigenSolver<Matrix> eig(lm.influence_matrix());
+    r.eig_ratio = eig.eigenvalues().minCoeff() / eig.eigenvalues().maxCoeff();
+    std::cout << "32-element beam, every " << stride << " node(s) collocated (" << r.points
+              << " points): lambda_min/lambda_max(S) = " << r.eig_ratio << ", sign changes of lambda_y "
+              << r.sign_changes << ", max |lambda_y| " << r.max_lambda << " N/m, constraint " << r.constraint << "\n";
+    return r;
+  };
+  const CollocationResult all = run(1), every2 = run(2);
+  EPHYRA_CHECK(std::abs(all.eig_ratio) < 1e-12);
+  EPHYRA_CHECK(all.sign_changes > all.points / 3);
+  EPHYRA_CHECK(every2.eig_ratio > 1e-2);
+  EPHYRA_CHECK(every2.sign_changes < every2.points / 4);
+  EPHYRA_CHECK(all.max_lambda > 3 * every2.max_lambda);
+  EPHYRA_CHECK(every2.constraint < 1e-9);
+}
+
 }  // namespace
 
 int main() {
   std::cout << std::unitbuf;
   energy_balance();
   quasi_static_limit();
+  over_collocation();
   return ephyra::test::report();
 }

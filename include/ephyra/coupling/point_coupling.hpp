@@ -41,8 +41,12 @@
 //     4                 : S singular (rank P <= 2 x 17 edge nodes < 66 multipliers): the
 //                         multiplier coupling throws SolverFailure; the penalty (S + I/kappa)
 //                         still solves and gives 4.0999e-3.
+// A beam (test_coupling_beam, 32 elements on 8 fluid elements, on the grid line y = 0): all
+// 33 nodes (4 per element) give a singular S (eigenvalue ratio -3e-17); the beam mobility
+// G J^-1 G^T keeps the Schur complement solvable, but lambda_y alternates in sign at 18 of
+// 32 neighbours and is 10x larger; every 2nd node (17 points): ratio 0.10, 2 sign changes.
 // A towed cylinder with two points per element width of arc converges at order 2.1
-// (test_coupling_obstacle); a beam with nodes every h/2 couples cleanly (test_coupling_beam).
+// (test_coupling_obstacle).
 // For a beam finer than that, collocate every k-th node (ImmersedPointSet::add_beam_nodes(
 // first, last, k)) so the point spacing is about h/2; the nodes between then feel the fluid
 // through the beam only (the forces are lumped at the collocated nodes), or place points
