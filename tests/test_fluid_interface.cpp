@@ -4,6 +4,17 @@
 // solve accuracy of every solver, no allocation inside a step, graded-line helpers, VTK
 // output parsed back, bad input, and a NaN stopping the run with its step and time.
 // ctest-labels: unit;fluid
+// Eigen checks allocations under EIGEN_RUNTIME_NO_MALLOC through eigen_assert, which
+// NDEBUG (Release) compiles away: this translation unit keeps it on.
+#include <cstdio>
+#include <cstdlib>
+#define eigen_assert(x)                                              \
+  do {                                                               \
+    if (!(x)) {                                                      \
+      std::fprintf(stderr, "Eigen assertion failed: %s\n", #x);     \
+      std::abort();                                                  \
+    }                                                                \
+  } while (false)
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <cmath>
 #include <cstdio>
@@ -252,6 +263,24 @@ void solvers_and_allocation() {
   }
 }
 
+// generalized-alpha adds the (1 - w_f) K u_n history product: still no allocation
+void generalized_alpha_allocation() {
+  fluid::TaylorHoodFluid f(graded_grid(), channel());
+  f.set_frame_velocity(Vector2(0.0, 1e-3));
+  f.setup(time::GeneralizedAlpha{}, 1e-3);
+  f.advance(2);
+  Vector x(f.num_dofs());
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 0; k < 3; ++k) {
+    Vector& b = f.begin_step(f.time());
+    f.add_point_force(Vector2(0.4, 0.4), Vector2(1e-3, 0.0), b);
+    f.solve(b, x);
+    f.complete_step(x);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EPHYRA_CHECK(f.step_count() == 5);
+}
+
 // The .vtu parses back: point and cell counts, the velocity and pressure arrays.
 void vtk_output() {
   fluid::TaylorHoodParameters par;
@@ -342,6 +371,7 @@ int main() {
   point_queries();
   influence_matrix();
   solvers_and_allocation();
+  generalized_alpha_allocation();
   vtk_output();
   return ephyra::test::report();
 }
