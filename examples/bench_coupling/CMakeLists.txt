@@ -1,0 +1,1 @@
+ephyra_add_example(bench_coupling main.cpp VALIDATE --validate)
