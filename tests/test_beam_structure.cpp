@@ -269,6 +269,35 @@ void rejects_bad_parameters() {
   EPHYRA_CHECK_THROWS(free_beam.solve_static(1, 1e-10, 5, 2), SolverFailure);
 }
 
+// Fine meshes: the rotational mass of VonKarmanBeam (no rotary inertia) is ~1e-15 of the identity
+// rows of constrained dofs; initialize_acceleration must still solve M a = F (checked against the
+// element masses assembled here), and a static solve under a load near the rounding floor must
+// converge to the linear closed form v = P L^3 / 3EI.
+template <class Beam>
+void fine_mesh_robustness() {
+  const BeamSection section;
+  const double L = 1e-3;
+  const int N = 200;
+  auto s = BeamStructure<Beam>::straight({0, 0}, {L, 0}, N, section);
+  s.set_support(0, Support::clamped);
+  const double P = 1e-4 * section.bending_stiffness() / (L * L);
+  s.set_nodal_load(N, {0, -P}, 0);
+  s.initialize_acceleration(0.0);
+  Vector Ma = Vector::Zero(s.dof_count());
+  for (Eigen::Index e = 0; e < s.element_count(); ++e) {
+    typename Beam::element_matrix me = Beam::element_matrix::Zero();
+    s.element().add_mass(s.state(e), me);
+    Ma.template segment<6>(3 * e) += me * s.acceleration().template segment<6>(3 * e);
+  }
+  for (Eigen::Index i = 0; i < 3; ++i) Ma(i) = 0;  // reactions at the clamp
+  EPHYRA_CHECK_NEAR(Ma, s.nodal_loads(), 1e-9 * P);
+  const auto r = s.solve_static(1, 1e-10, 30);
+  std::printf("%s, %d elements: static residual %.2e N (floor %.2e N), tip deflection / (PL^3/3EI) - 1 = %.2e\n",
+              std::string(Beam::name()).c_str(), N, r.residual, s.residual_floor(),
+              -s.node_position(N).y() / (P * L * L * L / (3 * section.bending_stiffness())) - 1);
+  EPHYRA_CHECK_REL(-s.node_position(N).y(), P * L * L * L / (3 * section.bending_stiffness()), 1e-6);
+}
+
 template <class Beam>
 void run_structure_tests() {
   guided_cantilever<Beam>();
@@ -276,6 +305,7 @@ void run_structure_tests() {
   jacobian_matches_finite_differences<Beam>(time::GeneralizedAlpha());
   transient<Beam>();
   velocity_form_api_reproduces_do_step<Beam>();
+  fine_mesh_robustness<Beam>();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -102,6 +103,7 @@ class BeamStructure {
     for (Eigen::Index e = 0; e + 1 < n; ++e) {
       const double length = (reference_nodes[e + 1] - reference_nodes[e]).norm();
       require_positive("beam_structure.element_length", length, "m");
+      m_min_element_length = (e == 0) ? length : std::min(m_min_element_length, length);
       m_arc_length[e + 1] = m_arc_length[e] + length;
       m_states.push_back(m_element.make_state(reference_nodes[e], reference_nodes[e + 1], section));
     }
@@ -231,7 +233,8 @@ class BeamStructure {
   /// is restarted from its start with half the load increment, at most `max_bisections` times
   /// in the whole solve (a very slender beam's first linear iterate can stretch it enough to
   /// throw Newton out of its basin when the increment is large). Converged when
-  /// max|r_free| <= tolerance * (largest of max|f_int| with reactions and max|f_ext|), or when
+  /// max|r_free| <= max(tolerance * (largest of max|f_int| with reactions and max|f_ext|),
+  /// residual_floor()), or when
   /// a correction is below tolerance * reference_length() in position and tolerance in
   /// rotation. Velocity and acceleration are left untouched.
   /// \throws SolverFailure (time = time(), step = increment) when bisection is exhausted.
@@ -392,6 +395,20 @@ class BeamStructure {
   ///        external; reactions included): the scale of a relative residual test.
   [[nodiscard]] double residual_scale() const { return m_residual_scale; }
 
+  /// \brief Rounding floor of the residual (N): nodal forces cannot be resolved below about
+  ///        eps |x|max (EA/L_e + 12 EI/L_e^3), eps the machine epsilon, |x|max the largest
+  ///        coordinate (plus the beam length) and L_e the shortest element, because chord
+  ///        lengths and angles come from differences of coordinates of size |x|. solve_static
+  ///        and do_step accept a residual below it; a coupler's Newton should too.
+  [[nodiscard]] double residual_floor() const {
+    double x = reference_length();
+    for (Eigen::Index i = 0; i < node_count(); ++i)
+      x = std::max({x, std::abs(m_state.d(3 * i)), std::abs(m_state.d(3 * i + 1))});
+    const double Le = m_min_element_length;
+    return std::numeric_limits<double>::epsilon() * x *
+           (m_section.axial_stiffness() / Le + 12.0 * m_section.bending_stiffness() / (Le * Le * Le));
+  }
+
   /// \brief LDL^T of the Jacobian of the last evaluate(). \throws SolverFailure if singular.
   void factorize_jacobian() {
     m_factor = m_jacobian;
@@ -414,8 +431,8 @@ class BeamStructure {
   }
 
   /// \brief One step t_n -> t_n + dt in vacuum (only the structure's own loads) by Newton on
-  ///        v_{n+1}, starting from v_n. Converged when max|r| <= tolerance * residual_scale()
-  ///        or the correction max|dv| <= tolerance * max|v|.
+  ///        v_{n+1}, starting from v_n. Converged when max|r| <= max(tolerance *
+  ///        residual_scale(), residual_floor()) or the correction max|dv| <= tolerance * max|v|.
   /// \throws SolverFailure with t_n + dt, the step number and the residual.
   template <concepts::integrator_model Integrator>
   StepResult do_step(const Integrator& integrator, double t_n, double dt, double tolerance = 1e-10,
@@ -430,7 +447,7 @@ class BeamStructure {
       out.iterations = it;
       if (!std::isfinite(rn))
         throw SolverFailure("beam transient Newton: non-finite residual", t_n + dt, m_step_count + 1, rn);
-      if (rn <= tolerance * m_residual_scale || rn == 0.0) break;
+      if (rn <= std::max(tolerance * m_residual_scale, residual_floor()) || rn == 0.0) break;
       if (it == max_iterations)
         throw SolverFailure("beam transient Newton did not converge in " + std::to_string(max_iterations) +
                                 " iterations", t_n + dt, m_step_count + 1, rn);
@@ -554,7 +571,7 @@ class BeamStructure {
       const double rn = m_work.template lpNorm<Eigen::Infinity>();
       residual = rn;
       if (!std::isfinite(rn)) return -1;
-      if (rn <= tolerance * scale || rn == 0.0) return it;
+      if (rn <= std::max(tolerance * scale, residual_floor()) || rn == 0.0) return it;
       if (it == max_iterations) return -1;
       apply_identity_rows(m_jacobian);
       m_factor = m_jacobian;
@@ -610,6 +627,7 @@ class BeamStructure {
   couple_function m_couple;
   time::SecondOrderState m_state;
   double m_time = 0;
+  double m_min_element_length = 0;
   std::size_t m_step_count = 0;
   // step workspace (sized once)
   time::VelocityFormWeights m_weights{};

@@ -57,19 +57,20 @@ class BandedSymmetricMatrix {
     }
   }
 
-  /// In-place A = L D L^T. Returns false on a zero or non-finite pivot (|d| <= tiny * scale).
+  /// In-place A = L D L^T. Returns false on a non-finite pivot or one that has lost all but
+  /// ~2 digits of its own diagonal entry (|d_j| <= 1e-14 |A_jj|): the test is per column, so
+  /// dofs of very different units (translations, rotations, identity rows of constraints)
+  /// do not judge each other.
   bool factorize() {
     const Eigen::Index b = m_band;
-    double scale = 0;
-    for (Eigen::Index j = 0; j < m_size; ++j) scale = std::max(scale, std::abs(m_lower(0, j)));
-    const double tiny = 1e-300 + 1e-15 * scale;
     for (Eigen::Index j = 0; j < m_size; ++j) {
       double d = m_lower(0, j);
+      const double tiny = 1e-14 * std::abs(d);
       for (Eigen::Index k = std::max<Eigen::Index>(0, j - b); k < j; ++k) {
         const double l = m_lower(j - k, k);
         d -= l * l * m_lower(0, k);
       }
-      if (!std::isfinite(d) || std::abs(d) <= tiny) return false;
+      if (!std::isfinite(d) || std::abs(d) <= tiny || d == 0.0) return false;
       m_lower(0, j) = d;
       const Eigen::Index imax = std::min(m_size - 1, j + b);
       for (Eigen::Index i = j + 1; i <= imax; ++i) {
