@@ -73,6 +73,20 @@ struct ModalResult {
 /// Jacobian are replaced by those of the identity; the static residual there is zero, the
 /// transient residual is the velocity itself (prescribed velocity 0), so a Newton update
 /// drives it to zero in one iteration.
+///
+/// A transient step as a coupler drives it (do_step is exactly this loop):
+///
+///     s.begin_step(integrator, integrator.weights(dt), t_n);   // predictors d_hat, a_hat
+///     v = s.velocity();                                        // guess
+///     loop: s.evaluate(v, r);        // r(v); J = w_m c_a M + w_f c_d (K_t + K_load) kept inside
+///           (add the fluid's nodal forces into r at free dofs, its terms into the system)
+///           test max|r| against tol * s.residual_scale() and s.residual_floor()
+///           s.factorize_jacobian(); s.solve_jacobian(r); v -= r;   (or the sparse copy of J)
+///     s.commit_step(v);              // d, v, a of t_n + dt; elements commit
+///
+/// Node i's current position and velocity are node_position(i), node_velocity(i); during a
+/// step the position at the guess v is d_hat + c_d v (predicted_configuration()). Nothing in
+/// evaluate/factorize/solve/commit allocates once the residual vector is sized.
 template <concepts::beam_model Element>
 class BeamStructure {
  public:
