@@ -387,6 +387,9 @@ class SchurPointCoupling {
             force_scale = std::max(force_scale, std::abs(l));
           }
         }
+        // a structure that knows its rounding floor (N) has it count as converged
+        if constexpr (requires { { beam.residual_floor() } -> std::convertible_to<double>; })
+          force_scale = std::max(force_scale, beam.residual_floor() / m_options.tolerance);
         const double rb = m_r1.lpNorm<Eigen::Infinity>();
         rel_b = rb == 0.0 ? 0.0 : rb / std::max(force_scale, std::numeric_limits<double>::min());
       }
