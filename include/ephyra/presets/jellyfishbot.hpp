@@ -1,0 +1,313 @@
+// The jellyfishbot of Pramanik, Verstappen & Onck, Phys. Rev. E 107, 014607 (2023): every
+// reference value (Sec. II E, II G, III B, IV C; /work/shared/reference/jellyfishbot_reference.csv),
+// the stroke variants of Table I, the fluids of Table II, and a ready-built Swimmer.
+//
+// CALIBRATION PENDING. The paper does not give the field waveform B0(t) as numbers (DESIGN.md,
+// "Known slips"). The stroke's free shape parameters (offset, relaxation easing, contraction
+// sharpness, glide drift) are left at magnetics::JellyfishStrokeParameters' uncalibrated
+// defaults here; they have NOT been calibrated against the reference speed c = 2.07 mm/s. A
+// run with these defaults is not expected to reproduce the paper's speed.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ephyra/beam/corotational.hpp"
+#include "ephyra/beam/section.hpp"
+#include "ephyra/coupling/point_coupling.hpp"
+#include "ephyra/errors.hpp"
+#include "ephyra/fluid/boundary.hpp"
+#include "ephyra/fluid/grid.hpp"
+#include "ephyra/fluid/taylor_hood.hpp"
+#include "ephyra/magnetics/jellyfish_stroke.hpp"
+#include "ephyra/magnetics/magnetization.hpp"
+#include "ephyra/swimmer/swimmer.hpp"
+#include "ephyra/time/newmark.hpp"
+
+namespace ephyra::presets {
+
+/// \brief The stroke variants of Table I (phase split relaxation / contraction / glide, % of
+/// the period). S1 is the reference 30 / 48.3 / 21.7.
+enum class StrokeVariant { S1, S2, S3, S4, S5, S6, S7, S8, S9 };
+
+/// \brief One row of Table I of Pramanik et al. (2023): phase split and the speed they report.
+struct StrokeVariantData {
+  std::string_view id;
+  double relaxation_fraction;
+  double contraction_fraction;
+  double glide_fraction;
+  double reported_speed;  ///< c (m/s) reported in Table I
+  double reported_speed_ratio;  ///< C = c / c_S1 reported in Table I
+};
+
+/// \brief Table I of Pramanik et al. (2023) (/work/shared/reference/table1_phases.csv).
+[[nodiscard]] inline StrokeVariantData stroke_variant(StrokeVariant v) {
+  switch (v) {
+    case StrokeVariant::S1: return {"S1", 0.30, 0.483, 0.217, 2.07e-3, 1.00};
+    case StrokeVariant::S2: return {"S2", 0.60, 0.18335, 0.21665, 2.19e-3, 1.06};
+    case StrokeVariant::S3: return {"S3", 0.10, 0.45, 0.45, 2.33e-3, 1.13};
+    case StrokeVariant::S4: return {"S4", 0.40, 0.20, 0.40, 2.17e-3, 1.05};
+    case StrokeVariant::S5: return {"S5", 0.30, 0.217, 0.483, 2.22e-3, 1.07};
+    case StrokeVariant::S6: return {"S6", 0.15, 0.15, 0.70, 1.53e-3, 0.74};
+    case StrokeVariant::S7: return {"S7", 0.333, 0.333, 0.334, 2.31e-3, 1.12};
+    case StrokeVariant::S8: return {"S8", 0.50, 0.0, 0.50, 2.36e-3, 1.14};
+    case StrokeVariant::S9: return {"S9", 0.0, 0.50, 0.50, 2.26e-3, 1.09};
+  }
+  throw InvalidParameter("stroke_variant: unknown variant");
+}
+
+/// \brief The fluids of Table II of Pramanik et al. (2023).
+enum class TableFluid { castor_oil, reference, vegetable_oil, blood, water };
+
+/// \brief Viscosity and the field prefactor k of Table II at one actuation frequency.
+struct TableFluidData {
+  std::string_view name;
+  double viscosity;     ///< mu (Pa s)
+  double frequency;     ///< f_m (Hz) of the Table II rows this k belongs to
+  double prefactor;     ///< k: the field is k times the reference stroke
+};
+
+/// \brief Table II of Pramanik et al. (2023) (/work/shared/reference/table2_fluids.csv): mu and
+/// k for `fluid` at actuation frequency f_m. Table II lists castor oil at 10 Hz, the reference
+/// fluid and vegetable oil at 5 and 10 Hz, blood and water at 5 Hz; its EI column varies per
+/// row and is not applied here (set youngs_modulus yourself).
+/// \throws InvalidParameter for a frequency Table II does not list for that fluid.
+[[nodiscard]] inline TableFluidData table_fluid(TableFluid fluid, double frequency) {
+  const auto at = [frequency](double f) { return std::abs(frequency - f) <= 1e-9 * f; };
+  switch (fluid) {
+    case TableFluid::castor_oil:
+      if (at(10)) return {"castor_oil", 0.25, 10, 1.5};
+      break;
+    case TableFluid::reference:
+      if (at(5)) return {"reference_fluid", 0.1, 5, 1.0};
+      if (at(10)) return {"reference_fluid", 0.1, 10, 1.0};
+      break;
+    case TableFluid::vegetable_oil:
+      if (at(5)) return {"vegetable_oil", 0.035, 5, 1.2};
+      if (at(10)) return {"vegetable_oil", 0.035, 10, 1.5};
+      break;
+    case TableFluid::blood:
+      if (at(5)) return {"blood", 0.004, 5, 0.8};
+      break;
+    case TableFluid::water:
+      if (at(5)) return {"water", 0.0008, 5, 0.7};
+      break;
+  }
+  std::ostringstream os;
+  os << "table_fluid.frequency = " << frequency
+     << " Hz: Table II lists this fluid only at (castor oil 10; reference 5, 10; vegetable oil 5, 10; blood 5; "
+        "water 5) Hz";
+  throw InvalidParameter(os.str());
+}
+
+/// \brief What the bottom side of the co-moving domain imposes (DESIGN.md "Boundaries").
+enum class BottomBoundary {
+  at_rest,           ///< u = 0: quiescent far-field fluid / a wall at rest in the lab
+  moving_with_frame  ///< u = w: a wall travelling with the swimmer's frame
+};
+
+/// \brief Every parameter of the reference jellyfishbot, with the paper's values as defaults
+/// (jellyfishbot_reference.csv), plus the discretisation knobs.
+struct JellyfishbotParameters {
+  // ---- the swimmer (Sec. III B) ----
+  double youngs_modulus = 0.1845e6;  ///< E (Pa)
+  double swimmer_length = 2.0e-3;    ///< L (m), the whole swimmer; each lappet is L/2
+  double thickness = 0.065e-3;       ///< h (m)
+  double density = 1.7e5;            ///< rho (kg/m^3), as printed (Sec. III B)
+  // ---- the fluid (Sec. III B) ----
+  double fluid_viscosity = 0.1;   ///< mu (Pa s)
+  double fluid_density = 1500.0;  ///< rho_f (kg/m^3)
+  // ---- the domain (Sec. II E, III D) ----
+  double domain_width = 5.0e-3;        ///< W (m), full domain (the half domain is W/2 wide)
+  double domain_height = 4.0e-3;       ///< H (m)
+  double lateral_proximity = 1.5e-3;   ///< gap lappet tip - side wall (m); W/2 = L/2 + this
+  double vertical_proximity = 1.5e-3;  ///< gap undeformed swimmer - bottom wall (m)
+  BottomBoundary bottom = BottomBoundary::at_rest;  ///< not chosen on evidence yet (see report)
+  // ---- discretisation of the paper (Sec. II G, II A) ----
+  int beam_elements = 100;       ///< on the whole swimmer (50 per lappet)
+  double time_step = 1.0e-4;     ///< dt (s)
+  double newmark_gamma = 1.0;    ///< Newmark gamma (paper default; first order, dissipative)
+  double newmark_beta = 0.5;     ///< Newmark beta
+  // ---- magnetics (Sec. II B, IV C, Eq. 8-9) ----
+  double vacuum_permeability = 12.57e-7;  ///< mu0 (N/A^2), Sec. II B; B is given directly, so unused by the model
+  magnetics::TrigonometricMagnetizationParameters magnetization{};  ///< Eq. 8-9, right lappet
+  double actuation_frequency = 5.0;      ///< f_m (Hz), t_ref = 1/f_m
+  double field_range = 20e-3;            ///< max - min of B0 over a cycle (T)
+  double relaxation_fraction = 0.30;     ///< Table I S1
+  double contraction_fraction = 0.483;
+  double glide_fraction = 0.217;
+  double field_prefactor = 1.0;          ///< k of Table II (1 for the reference fluid)
+  // free stroke shape parameters: UNCALIBRATED library defaults (see the file comment)
+  double stroke_offset = magnetics::JellyfishStrokeParameters{}.offset;
+  double relaxation_easing = magnetics::JellyfishStrokeParameters{}.relaxation_easing;
+  double contraction_sharpness = magnetics::JellyfishStrokeParameters{}.contraction_sharpness;
+  double glide_drift = magnetics::JellyfishStrokeParameters{}.glide_drift;
+  // ---- reference results, for comparison only ----
+  double reference_speed = 2.07e-3;        ///< c (m/s), steady state, Sec. III B
+  double optimum_field_range = 30.5e-3;    ///< field range of peak speed (T), Sec. IV C
+  // ---- fluid grid (not the paper's: its mesh is not given; no convergence study done yet) ----
+  double fluid_fine_size = 0.04e-3;    ///< element size in the refinement box (m)
+  double fluid_coarse_size = 0.25e-3;  ///< largest element size (m)
+  double fluid_growth = 1.2;           ///< size ratio of neighbouring elements outside the box
+  double refine_beyond_tip = 0.2e-3;   ///< box reaches this far past the lappet tip in x (m)
+  double refine_below = 0.8e-3;        ///< box reaches this far below the swimmer (m)
+  double refine_above = 1.0e-3;        ///< box reaches this far above the swimmer (m)
+  // ---- coupling ----
+  coupling::CouplingOptions coupling{};
+
+  /// \brief Reynolds number rho_f L^2 / (mu t_ref), t_ref = 1/f_m (0.3 for the reference, Sec. III B).
+  [[nodiscard]] double reynolds_number() const {
+    return fluid_density * swimmer_length * swimmer_length * actuation_frequency / fluid_viscosity;
+  }
+  [[nodiscard]] beam::BeamSection section() const { return {youngs_modulus, thickness, 1.0, density}; }
+  [[nodiscard]] magnetics::JellyfishStrokeParameters stroke() const {
+    magnetics::JellyfishStrokeParameters s;
+    s.frequency = actuation_frequency;
+    s.relaxation_fraction = relaxation_fraction;
+    s.contraction_fraction = contraction_fraction;
+    s.glide_fraction = glide_fraction;
+    s.field_range = field_range;
+    s.offset = stroke_offset;
+    s.relaxation_easing = relaxation_easing;
+    s.contraction_sharpness = contraction_sharpness;
+    s.glide_drift = glide_drift;
+    s.amplitude_prefactor = field_prefactor;
+    return s;
+  }
+  /// \brief Sets the phase split of a Table I variant.
+  void apply(StrokeVariant v) {
+    const StrokeVariantData d = stroke_variant(v);
+    relaxation_fraction = d.relaxation_fraction;
+    contraction_fraction = d.contraction_fraction;
+    glide_fraction = d.glide_fraction;
+  }
+  /// \brief Sets mu and k of a Table II fluid at the current actuation_frequency.
+  void apply(TableFluid f) {
+    const TableFluidData d = table_fluid(f, actuation_frequency);
+    fluid_viscosity = d.viscosity;
+    field_prefactor = d.prefactor;
+  }
+
+  /// \brief Throws InvalidParameter naming the first bad value and its valid range.
+  void validate() const {
+    section().validate();
+    require_positive("jellyfishbot.swimmer_length", swimmer_length, "m");
+    require_positive("jellyfishbot.fluid_viscosity", fluid_viscosity, "Pa s");
+    require_positive("jellyfishbot.fluid_density", fluid_density, "kg/m^3");
+    require_positive("jellyfishbot.domain_width", domain_width, "m");
+    require_positive("jellyfishbot.domain_height", domain_height, "m");
+    require_positive("jellyfishbot.lateral_proximity", lateral_proximity, "m");
+    require_in_open_closed("jellyfishbot.vertical_proximity", vertical_proximity, 0.0, domain_height, "m");
+    const double half_width = 0.5 * swimmer_length + lateral_proximity;
+    if (std::abs(0.5 * domain_width - half_width) > 1e-9 * domain_width) {
+      std::ostringstream os;
+      os.precision(9);
+      os << "jellyfishbot.domain_width = " << domain_width << " m: must be swimmer_length + 2 lateral_proximity = "
+         << 2 * half_width << " m";
+      throw InvalidParameter(os.str());
+    }
+    require_at_least("jellyfishbot.beam_elements", beam_elements, 2);
+    if (beam_elements % 2 != 0)
+      throw InvalidParameter("jellyfishbot.beam_elements = " + std::to_string(beam_elements) +
+                             ": must be even (the same number on each lappet)");
+    require_positive("jellyfishbot.time_step", time_step, "s");
+    time::NewmarkParameters{newmark_gamma, newmark_beta}.validate();
+    magnetization.validate();
+    stroke().validate();
+    require_positive("jellyfishbot.fluid_fine_size", fluid_fine_size, "m");
+    if (!(fluid_coarse_size >= fluid_fine_size)) {
+      std::ostringstream os;
+      os << "jellyfishbot.fluid_coarse_size = " << fluid_coarse_size << " m: must be >= fluid_fine_size = "
+         << fluid_fine_size << " m";
+      throw InvalidParameter(os.str());
+    }
+    require_in_range("jellyfishbot.fluid_growth", fluid_growth, 1.0, 10.0);
+    require_non_negative("jellyfishbot.refine_beyond_tip", refine_beyond_tip, "m");
+    require_in_open_closed("jellyfishbot.refine_below", refine_below, 0.0, vertical_proximity, "m");
+    require_in_open_closed("jellyfishbot.refine_above", refine_above, 0.0, domain_height - vertical_proximity, "m");
+    coupling.validate();
+  }
+};
+
+/// \brief The swimmer type presets::jellyfishbot builds.
+using JellyfishbotSwimmer = Swimmer<beam::CorotationalBeam, fluid::TaylorHoodFluid, coupling::LagrangeMultiplierCoupling,
+                                    time::Newmark, magnetics::JellyfishStroke, magnetics::TrigonometricMagnetization>;
+
+/// \brief The node lines of the jellyfishbot's grid, in the frame of the swimmer's centre:
+/// x >= 0 for the half domain, mirrored exactly (x -> -x) for the full one; y from
+/// -vertical_proximity to domain_height - vertical_proximity; refined toward the swimmer.
+[[nodiscard]] inline fluid::RectilinearGrid jellyfishbot_grid(const JellyfishbotParameters& p, DomainMode mode) {
+  p.validate();
+  const double half_width = 0.5 * p.domain_width;
+  fluid::GradedLineParameters gx;
+  gx.lo = 0.0;
+  gx.hi = half_width;
+  gx.fine_lo = 0.0;
+  gx.fine_hi = std::min(half_width, 0.5 * p.swimmer_length + p.refine_beyond_tip);
+  gx.fine_size = p.fluid_fine_size;
+  gx.coarse_size = p.fluid_coarse_size;
+  gx.growth = p.fluid_growth;
+  std::vector<double> x_half = fluid::graded_lines(gx);
+  std::vector<double> xs;
+  if (mode == DomainMode::half) {
+    xs = x_half;
+  } else {
+    for (std::size_t i = x_half.size(); i-- > 1;) xs.push_back(-x_half[i]);
+    xs.insert(xs.end(), x_half.begin(), x_half.end());
+  }
+  fluid::GradedLineParameters gy;
+  gy.lo = -p.vertical_proximity;
+  gy.hi = p.domain_height - p.vertical_proximity;
+  gy.fine_lo = -p.refine_below;
+  gy.fine_hi = p.refine_above;
+  gy.fine_size = p.fluid_fine_size;
+  gy.coarse_size = p.fluid_coarse_size;
+  gy.growth = p.fluid_growth;
+  return fluid::RectilinearGrid(std::move(xs), fluid::graded_lines(gy));
+}
+
+/// \brief Boundary conditions of the paper (Sec. II E): top traction-free, side walls no-slip
+/// (the channel's, at rest in the lab), bottom per `p.bottom`; the half domain's left side is
+/// the symmetry line.
+[[nodiscard]] inline fluid::BoundaryConditions jellyfishbot_boundaries(const JellyfishbotParameters& p, DomainMode mode) {
+  fluid::BoundaryConditions bc;
+  bc.top = fluid::BoundaryCondition::traction_free();
+  bc.right = fluid::BoundaryCondition::no_slip();
+  bc.left = mode == DomainMode::half ? fluid::BoundaryCondition::symmetry() : fluid::BoundaryCondition::no_slip();
+  bc.bottom = p.bottom == BottomBoundary::at_rest ? fluid::BoundaryCondition::no_slip()
+                                                  : fluid::BoundaryCondition::moving_with_frame();
+  return bc;
+}
+
+/// \brief The ready jellyfishbot: corotational beam, Navier-Stokes Taylor-Hood fluid,
+/// Lagrange-multiplier coupling, Newmark (gamma, beta), the jellyfish stroke (uncalibrated
+/// shape, see the file comment) and the Eq. 8-9 magnetization. Half domain by default.
+[[nodiscard]] inline JellyfishbotSwimmer jellyfishbot(const JellyfishbotParameters& p = {},
+                                                      DomainMode mode = DomainMode::half) {
+  p.validate();
+  SwimmerOptions o;
+  o.mode = mode;
+  o.lappet_length = 0.5 * p.swimmer_length;
+  o.elements_per_lappet = p.beam_elements / 2;
+  o.section = p.section();
+  o.time_step = p.time_step;
+  fluid::TaylorHoodParameters fp;
+  fp.density = p.fluid_density;
+  fp.viscosity = p.fluid_viscosity;
+  return JellyfishbotSwimmer(o,
+                             [&] {
+                               return fluid::TaylorHoodFluid(jellyfishbot_grid(p, mode),
+                                                             jellyfishbot_boundaries(p, mode), fp);
+                             },
+                             coupling::LagrangeMultiplierCoupling(p.coupling),
+                             time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}),
+                             magnetics::JellyfishStroke(p.stroke()),
+                             magnetics::TrigonometricMagnetization(p.magnetization));
+}
+
+}  // namespace ephyra::presets

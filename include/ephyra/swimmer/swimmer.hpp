@@ -1,0 +1,482 @@
+// ephyra::Swimmer<Beam, Fluid, Coupler, Integrator>: the composite of the four slots — a
+// two-lappet magnetic beam swimmer (Pramanik, Verstappen & Onck 2023, Sec. II) immersed in a
+// fluid on a grid that moves rigidly with the body, advanced by a coupled step per time level.
+//
+// Geometry. The swimmer is a straight strip of two lappets of length L/2 each, its body (the
+// centre node) at the lab origin of the beam's reference configuration.
+//   * Half domain (DomainMode::half): one lappet, the right one, nodes 0 (centre, s_bar = 0)
+//     ... n (tip, s_bar = 1) along +x. The fluid grid's left side is the symmetry line x = 0;
+//     the centre node has beam::Support::symmetry (moves only vertically, zero slope).
+//   * Full domain (DomainMode::full): both lappets, nodes 0 (left tip) ... n (centre) ... 2n
+//     (right tip); the centre node is free; the left lappet carries the mirrored magnetization
+//     (magnetics/magnetization.hpp: the left lappet's tangent points away from the centre, so
+//     its material angle is the beam's angle + pi).
+// The load is the magnetic body couple per unit reference length m = A (M(s_bar) x B(t))_z
+// (DESIGN.md "magnetics", paper Eq. 3 with the couple on the rotation), A = b h.
+//
+// Frame (DESIGN.md "Frame"). The grid translates rigidly with the body: over step n -> n+1
+// the frame velocity is the centre node's velocity AT LEVEL n (explicit). This is a choice:
+// with w known before the step the fluid operator stays the constant, factorised one (an
+// implicit w = v_c,{n+1} would make the convective term, hence the step, depend on the
+// unknown). The unknowns stay lab-frame velocities; the grid origin drifts from the centre by
+// sum dt (v_n - d x_c/dt), which for the paper's Newmark (gamma = 1, beta = 1/2) telescopes to
+// dt (v_0 - v_N) / 2 (bounded, a fraction of dt |v|).
+//
+// Collocation (coupling/point_coupling.hpp): solved points at every `stride`-th beam node,
+// the stride chosen so the spacing is about half the finest fluid element width at the beam
+// (two points per element). The centre node is not collocated by default: on the half
+// domain's symmetry line its x-row of the interpolation vanishes (u_x = 0 is imposed there)
+// and would make the Schur complement singular; the full domain leaves it out too by default
+// (SwimmerOptions::collocate_centre) so that both modes discretise the same problem.
+//
+// Time (DESIGN.md "Time"): t_n = t0 + n dt, never accumulated; integrate(...) calls each
+// observer obs(const Swimmer&, t) at the initial level (once, before the first step) and
+// after every step. On any exception the observers that have flush() are flushed, then the
+// exception propagates (a Newton failure is the coupler's SolverFailure: time, step, residual).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <functional>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "ephyra/beam/loads.hpp"
+#include "ephyra/beam/section.hpp"
+#include "ephyra/beam/structure.hpp"
+#include "ephyra/concepts/beam.hpp"
+#include "ephyra/concepts/coupler.hpp"
+#include "ephyra/concepts/fluid.hpp"
+#include "ephyra/concepts/integrator.hpp"
+#include "ephyra/coupling/immersed_points.hpp"
+#include "ephyra/errors.hpp"
+#include "ephyra/fluid/boundary.hpp"
+#include "ephyra/magnetics/body_couple.hpp"
+#include "ephyra/magnetics/concepts.hpp"
+#include "ephyra/magnetics/jellyfish_stroke.hpp"
+#include "ephyra/magnetics/magnetization.hpp"
+#include "ephyra/types.hpp"
+
+namespace ephyra {
+
+/// \brief Whether the fluid holds one lappet and a symmetry line, or the whole swimmer.
+enum class DomainMode { half, full };
+
+/// \brief Geometry, discretisation and time stepping of a Swimmer. Defaults: the paper's
+/// reference jellyfishbot (Sec. III B, II G): L/2 = 1 mm, 50 elements per lappet, dt = 0.1 ms.
+struct SwimmerOptions {
+  DomainMode mode = DomainMode::half;
+  double lappet_length = 1.0e-3;  ///< L/2 (m): each lappet; the swimmer is 2 lappets long
+  int elements_per_lappet = 50;   ///< beam elements per lappet (the paper: 100 on the whole swimmer)
+  beam::BeamSection section{};    ///< E, h, depth, rho (Sec. III B)
+  double time_step = 1.0e-4;      ///< dt (s), Sec. II G
+  double start_time = 0.0;        ///< t0 (s)
+  /// Collocate every stride-th node; 0 = automatic (about two points per fluid element width).
+  int collocation_stride = 0;
+  /// Full domain only: also collocate the centre node (off by default, see the file comment).
+  bool collocate_centre = false;
+  /// The beam must stay at least this many fluid elements away from every non-symmetry side.
+  int wall_clearance_elements = 2;
+
+  void validate() const {
+    require_positive("swimmer.lappet_length", lappet_length, "m");
+    require_at_least("swimmer.elements_per_lappet", elements_per_lappet, 1);
+    section.validate();
+    require_positive("swimmer.time_step", time_step, "s");
+    require_finite("swimmer.start_time", start_time, "s");
+    require_at_least("swimmer.collocation_stride", collocation_stride, 0);
+    require_at_least("swimmer.wall_clearance_elements", wall_clearance_elements, 0);
+    if (mode == DomainMode::half && collocate_centre)
+      throw InvalidParameter(
+          "swimmer.collocate_centre = true: must be false in the half domain (the centre node lies on the "
+          "symmetry line, where u_x = 0 is already imposed and its collocation row would be singular)");
+  }
+};
+
+namespace detail {
+
+/// Stand-in structure type when the Beam slot does not model concepts::beam_model (keeps the
+/// static_assert of Swimmer the first and main error).
+struct InvalidBeamStructure {};
+
+template <class Beam, bool = concepts::beam_model<Beam>>
+struct StructureFor {
+  using type = InvalidBeamStructure;
+};
+template <class Beam>
+struct StructureFor<Beam, true> {
+  using type = beam::BeamStructure<Beam>;
+};
+
+/// The magnetic couple per unit reference length on the swimmer's beam (t, s, theta):
+/// m = A (M(s_bar) x B(t))_z, dm/dtheta = -A M.B (magnetics/body_couple.hpp). Holds copies of
+/// the field and the profiles (the beam stores it in a std::function; no pointer to a Swimmer).
+template <class Field, class Magnetization>
+struct SwimmerMagneticCouple {
+  Field field;
+  Magnetization right;
+  Magnetization left;
+  double area = 0;           // m^2
+  double lappet_length = 0;  // m
+  bool full = false;         // full domain: s from the left tip, centre at s = lappet_length
+
+  beam::DistributedCouple operator()(double t, double s, double theta) const {
+    const Vector2 b = field.field(t);
+    magnetics::BodyCouple n;
+    if (!full) {
+      n = magnetics::body_couple(right.at(std::clamp(s / lappet_length, 0.0, 1.0)), theta, b);
+    } else if (s >= lappet_length) {
+      n = magnetics::body_couple(right.at(std::clamp((s - lappet_length) / lappet_length, 0.0, 1.0)), theta, b);
+    } else {
+      // the left lappet's material tangent points away from the centre (-x at rest): angle theta + pi
+      n = magnetics::body_couple(left.at(std::clamp((lappet_length - s) / lappet_length, 0.0, 1.0)),
+                                 theta + std::numbers::pi, b);
+    }
+    return {area * n.couple, area * n.stiffness};
+  }
+};
+
+template <class Observer, class S>
+void flush_observer(Observer& obs) {
+  if constexpr (requires { obs.flush(); }) obs.flush();
+}
+
+}  // namespace detail
+
+/// \brief A two-lappet magnetic beam swimmer in a co-moving fluid: the four slots composed.
+///
+/// \tparam Beam          element formulation (concepts::beam_model), e.g. beam::CorotationalBeam
+/// \tparam Fluid         concepts::fluid_model, e.g. fluid::TaylorHoodFluid
+/// \tparam Coupler       concepts::coupler_model, e.g. coupling::LagrangeMultiplierCoupling
+/// \tparam Integrator    concepts::integrator_model, e.g. time::Newmark
+/// \tparam Field         the field waveform B0(t) (concepts::field_waveform)
+/// \tparam Magnetization the right lappet's profile (concepts::magnetization_profile with mirrored())
+template <class Beam, class Fluid, class Coupler, class Integrator, class Field = magnetics::JellyfishStroke,
+          class Magnetization = magnetics::TrigonometricMagnetization>
+class Swimmer {
+  static_assert(concepts::beam_model<Beam>,
+                "Swimmer slot 1 (Beam) must model ephyra::concepts::beam_model: the types scalar_type, "
+                "element_state, element_vector (6), element_matrix (6x6), name(), make_state(X1, X2, section), "
+                "add_internal_force, add_tangent, add_mass, strain_energy, add_distributed_couple, "
+                "add_distributed_force and commit (see concepts/beam.hpp)");
+  static_assert(concepts::fluid_model<Fluid>,
+                "Swimmer slot 2 (Fluid) must model ephyra::concepts::fluid_model: setup(integrator, dt), "
+                "set_frame_velocity/set_frame_offset and their getters, begin_step(t), add_point_force, solve, "
+                "solve_unit, complete_step, velocity_stencil, interpolate_velocity, num_dofs, velocity, pressure, "
+                "time, write_vtu and the types scalar_type, parameters_type, stencil_type (see concepts/fluid.hpp)");
+  static_assert(concepts::integrator_model<Integrator>,
+                "Swimmer slot 4 (Integrator) must model ephyra::concepts::integrator_model: name(), order(), "
+                "weights(dt), predict_second_order, predict_first_order and the types scalar_type, "
+                "parameters_type (see concepts/integrator.hpp)");
+  static_assert(concepts::coupler_model<Coupler, Fluid, typename detail::StructureFor<Beam>::type, Integrator>,
+                "Swimmer slot 3 (Coupler) must model ephyra::concepts::coupler_model for this Fluid, "
+                "beam::BeamStructure<Beam> and Integrator: step(fluid, points, t, dt), step(fluid, structure, "
+                "integrator, points, t, dt), multipliers(), force_on_fluid/force_on_body(points, group), "
+                "diagnostics(), cached_columns(), reserve_influence(n), name() and the types scalar_type, "
+                "options_type, diagnostics_type (see concepts/coupler.hpp)");
+  static_assert(concepts::field_waveform<Field>,
+                "Swimmer's Field must model ephyra::concepts::field_waveform: field(t) -> Vector2 and "
+                "amplitude(t) -> double");
+  static_assert(concepts::magnetization_profile<Magnetization>,
+                "Swimmer's Magnetization must model ephyra::concepts::magnetization_profile: at(s_bar) -> "
+                "magnetics::MaterialMagnetization");
+  static_assert(requires(const Magnetization& m) { { m.mirrored() } -> std::convertible_to<Magnetization>; },
+                "Swimmer's Magnetization must provide mirrored() (the left lappet's profile)");
+
+ public:
+  using beam_type = Beam;
+  using structure_type = beam::BeamStructure<Beam>;
+  using fluid_type = Fluid;
+  using coupler_type = Coupler;
+  using integrator_type = Integrator;
+  using field_type = Field;
+  using magnetization_type = Magnetization;
+  using diagnostics_type = typename Coupler::diagnostics_type;
+
+  /// \brief Builds the beam from `options` (straight, at rest, centre at the lab origin), the
+  /// collocation points and the magnetic load, checks the placement in the grid and sets the
+  /// fluid up (assembly and factorisation of its step operator, once).
+  /// \throws InvalidParameter for bad options, a beam outside the grid, a beam within
+  ///         options.wall_clearance_elements fluid elements of a non-symmetry side, or a half
+  ///         domain whose grid does not start at the symmetry axis x = 0.
+  ///
+  /// The fluid is passed as a factory, a callable returning the Fluid by value, so that it is
+  /// constructed in place (guaranteed copy elision) and never moved: fluid::TaylorHoodFluid's
+  /// constraint table points into its own boundary conditions, so a moved-from copy would
+  /// lose them. For the same reason a Swimmer is neither copyable nor movable (a function
+  /// returning one by value, like presets::jellyfishbot, still works: the prvalue is elided).
+  template <class MakeFluid>
+    requires std::is_same_v<std::invoke_result_t<MakeFluid&>, Fluid>
+  Swimmer(const SwimmerOptions& options, MakeFluid&& make_fluid, Coupler coupler, Integrator integrator, Field field,
+          Magnetization magnetization, Beam element = Beam{})
+      : m_options((options.validate(), options)),
+        m_beam(make_beam(options, std::move(element))),
+        m_fluid(make_fluid()),
+        m_coupler(std::move(coupler)),
+        m_integrator(std::move(integrator)),
+        m_field(std::move(field)),
+        m_magnetization(std::move(magnetization)) {
+    const Eigen::Index n = m_options.elements_per_lappet;
+    if (m_options.mode == DomainMode::half) {
+      m_centre = 0;
+      m_right_tip = n;
+      m_left_tip = n;
+      m_beam.set_support(m_centre, beam::Support::symmetry);
+    } else {
+      m_centre = n;
+      m_right_tip = 2 * n;
+      m_left_tip = 0;
+    }
+    check_placement();
+    m_stride = m_options.collocation_stride > 0 ? m_options.collocation_stride : automatic_stride();
+    build_points();
+    m_beam.set_distributed_couple(detail::SwimmerMagneticCouple<Field, Magnetization>{
+        m_field, m_magnetization, m_magnetization.mirrored(), m_options.section.area(), m_options.lappet_length,
+        m_options.mode == DomainMode::full});
+    m_beam.set_time(m_options.start_time);
+    // The initial acceleration is left zero: with the paper's Newmark (gamma = 1, beta = 1/2)
+    // a_0 enters neither v_1 nor d_1; a vacuum value M^-1 (f_ext - f_int) would ignore the fluid.
+    m_fluid.setup(m_integrator, m_options.time_step);
+  }
+
+  Swimmer(const Swimmer&) = delete;
+  Swimmer(Swimmer&&) = delete;
+  Swimmer& operator=(const Swimmer&) = delete;
+  Swimmer& operator=(Swimmer&&) = delete;
+  ~Swimmer() = default;
+
+  // ---- the time loop ---------------------------------------------------------------------
+
+  /// \brief One coupled step t_n -> t_n + dt (frame velocity = centre velocity at level n).
+  /// \throws SolverFailure (the coupler's: time t_{n+1}, step, residual) when Newton fails.
+  const diagnostics_type& step() {
+    const double t_n = time();
+    Vector2 w = m_beam.node_velocity(m_centre);
+    if (m_options.mode == DomainMode::half) w.x() = 0.0;  // the symmetry line does not move sideways
+    m_fluid.set_frame_velocity(w);
+    const diagnostics_type& d = m_coupler.step(m_fluid, m_beam, m_integrator, m_points, t_n, m_options.time_step);
+    ++m_step;
+    if constexpr (requires { d.iterations; }) m_last_iterations = static_cast<int>(d.iterations);
+    return d;
+  }
+
+  /// \brief Takes n_steps steps; observers obs(const Swimmer&, t) see the initial level (if no
+  /// step was taken yet) and every new level. Observers with flush() are flushed before an
+  /// exception leaves.
+  template <class... Observers>
+  void integrate(std::size_t n_steps, Observers&&... observers) {
+    try {
+      if (m_step == 0) (observers(std::as_const(*this), time()), ...);
+      for (std::size_t k = 0; k < n_steps; ++k) {
+        step();
+        (observers(std::as_const(*this), time()), ...);
+      }
+    } catch (...) {
+      (detail::flush_observer<std::remove_reference_t<Observers>, Swimmer>(observers), ...);
+      throw;
+    }
+    (detail::flush_observer<std::remove_reference_t<Observers>, Swimmer>(observers), ...);
+  }
+
+  /// \brief Steps until t_n >= t_end (to within 1e-9 dt): n = ceil((t_end - t0)/dt - 1e-9) - steps taken.
+  template <class... Observers>
+  void integrate_until(double t_end, Observers&&... observers) {
+    require_finite("swimmer.t_end", t_end, "s");
+    const double target = std::ceil((t_end - m_options.start_time) / m_options.time_step - 1e-9);
+    const std::size_t total = target > 0 ? static_cast<std::size_t>(target) : 0;
+    integrate(total > m_step ? total - m_step : 0, std::forward<Observers>(observers)...);
+  }
+
+  /// \brief Steps per period of a field with period() (e.g. JellyfishStroke), rounded.
+  [[nodiscard]] std::size_t steps_per_cycle() const
+    requires requires(const Field& f) { f.period(); }
+  {
+    return static_cast<std::size_t>(std::llround(m_field.period() / m_options.time_step));
+  }
+
+  // ---- state queries -----------------------------------------------------------------------
+
+  /// \brief t_n = t0 + n dt (s), never accumulated.
+  [[nodiscard]] double time() const { return m_options.start_time + static_cast<double>(m_step) * m_options.time_step; }
+  [[nodiscard]] std::size_t step_count() const { return m_step; }
+  [[nodiscard]] double time_step() const { return m_options.time_step; }
+  [[nodiscard]] DomainMode mode() const { return m_options.mode; }
+  [[nodiscard]] const SwimmerOptions& options() const { return m_options; }
+  /// \brief The field B(t_n) (T).
+  [[nodiscard]] Vector2 magnetic_field() const { return m_field.field(time()); }
+  /// \brief Body (centre node) position and velocity, lab frame.
+  [[nodiscard]] Vector2 body_position() const { return m_beam.node_position(m_centre); }
+  [[nodiscard]] Vector2 body_velocity() const { return m_beam.node_velocity(m_centre); }
+  /// \brief Right lappet tip, lab frame.
+  [[nodiscard]] Vector2 tip_position() const { return m_beam.node_position(m_right_tip); }
+  /// \brief Left lappet tip (the full domain's node 0; the mirror image of the right tip in the half domain).
+  [[nodiscard]] Vector2 left_tip_position() const {
+    if (m_options.mode == DomainMode::full) return m_beam.node_position(m_left_tip);
+    const Vector2 c = body_position(), r = tip_position();
+    return {2.0 * c.x() - r.x(), r.y()};
+  }
+  /// \brief Right tip relative to the body (the body frame translates with the centre node).
+  [[nodiscard]] Vector2 tip_in_body_frame() const { return tip_position() - body_position(); }
+  /// \brief Distance of the right tip from the swimmer's vertical axis through the centre (m).
+  [[nodiscard]] double tip_axis_distance() const { return std::abs(tip_position().x() - body_position().x()); }
+  /// \brief Newton iterations of the last step (0 before the first).
+  [[nodiscard]] int last_iterations() const { return m_last_iterations; }
+  [[nodiscard]] Eigen::Index centre_node() const { return m_centre; }
+  [[nodiscard]] Eigen::Index tip_node() const { return m_right_tip; }
+  [[nodiscard]] Eigen::Index left_tip_node() const { return m_left_tip; }
+  [[nodiscard]] Eigen::Index collocation_stride() const { return m_stride; }
+
+  // ---- components --------------------------------------------------------------------------
+  [[nodiscard]] const structure_type& beam() const { return m_beam; }
+  [[nodiscard]] const Fluid& fluid() const { return m_fluid; }
+  [[nodiscard]] const Coupler& coupler() const { return m_coupler; }
+  [[nodiscard]] const Integrator& integrator() const { return m_integrator; }
+  [[nodiscard]] const Field& field() const { return m_field; }
+  [[nodiscard]] const Magnetization& magnetization() const { return m_magnetization; }
+  [[nodiscard]] const coupling::ImmersedPointSet& points() const { return m_points; }
+  /// \brief Mutable access for initial conditions and diagnostics; changing the grid or dt
+  /// after construction is the caller's responsibility (call fluid().setup again).
+  [[nodiscard]] structure_type& beam() { return m_beam; }
+  [[nodiscard]] Fluid& fluid() { return m_fluid; }
+
+ private:
+  static structure_type make_beam(const SwimmerOptions& o, Beam element) {
+    const double half = o.lappet_length;
+    if (o.mode == DomainMode::half)
+      return structure_type::straight(Vector2(0, 0), Vector2(half, 0), o.elements_per_lappet, o.section,
+                                      std::move(element));
+    return structure_type::straight(Vector2(-half, 0), Vector2(half, 0), 2 * o.elements_per_lappet, o.section,
+                                    std::move(element));
+  }
+
+  // Beam bounding box in the grid's own coordinates (lab minus frame offset).
+  void beam_box(double& x0, double& x1, double& y0, double& y1) const {
+    const Vector2 off = m_fluid.frame_offset();
+    x0 = y0 = std::numeric_limits<double>::infinity();
+    x1 = y1 = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < m_beam.node_count(); ++i) {
+      const Vector2 p = m_beam.node_position(i) - off;
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+  }
+
+  void check_placement() const {
+    // every node inside the grid (the fluid's own check names the point and the grid)
+    for (Eigen::Index i = 0; i < m_beam.node_count(); ++i) {
+      try {
+        (void)m_fluid.velocity_stencil(m_beam.node_position(i));
+      } catch (const InvalidParameter& e) {
+        std::ostringstream os;
+        os.precision(9);
+        os << "swimmer.beam node " << i << " at (" << m_beam.node_position(i).x() << ", "
+           << m_beam.node_position(i).y() << ") m: must lie inside the fluid grid (" << e.what() << ")";
+        throw InvalidParameter(os.str());
+      }
+    }
+    if constexpr (requires(const Fluid& f) {
+                    f.grid().x_lines();
+                    f.grid().y_lines();
+                  }) {
+      const auto& xs = m_fluid.grid().x_lines();
+      const auto& ys = m_fluid.grid().y_lines();
+      const Vector2 off = m_fluid.frame_offset();
+      double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+      beam_box(x0, x1, y0, y1);
+      const bool half = m_options.mode == DomainMode::half;
+      if (half) {
+        const double axis = m_beam.node_position(m_centre).x() - off.x();
+        if (std::abs(xs.front() - axis) > 1e-12 * (xs.back() - xs.front())) {
+          std::ostringstream os;
+          os.precision(9);
+          os << "swimmer.half_domain: grid left side x = " << xs.front() + off.x()
+             << " m: must be the symmetry axis x = " << axis + off.x() << " m (the swimmer's centre)";
+          throw InvalidParameter(os.str());
+        }
+        if constexpr (requires(const Fluid& f) { f.boundary_conditions().left.kind; }) {
+          if (m_fluid.boundary_conditions().left.kind != fluid::BoundaryCondition::Kind::symmetry)
+            throw InvalidParameter("swimmer.half_domain: the fluid's left side must be a symmetry boundary");
+        }
+      }
+      const auto k = static_cast<std::size_t>(m_options.wall_clearance_elements);
+      const auto fail = [&](const char* side, double beam_extent, double side_at, double limit) {
+        std::ostringstream os;
+        os.precision(9);
+        os << "swimmer.wall_clearance: beam extent " << beam_extent << " m is within "
+           << m_options.wall_clearance_elements << " fluid elements of the " << side << " side at " << side_at
+           << " m (must be beyond " << limit << " m, grid frame)";
+        throw InvalidParameter(os.str());
+      };
+      if (k > 0) {
+        if (xs.size() <= 2 * k || ys.size() <= 2 * k) {
+          std::ostringstream os;
+          os << "swimmer.wall_clearance_elements = " << k << ": the grid has " << xs.size() - 1 << " x "
+             << ys.size() - 1 << " elements, too few to keep the beam " << k << " elements from every side";
+          throw InvalidParameter(os.str());
+        }
+        if (!half && x0 < xs[k]) fail("left", x0, xs.front(), xs[k]);
+        if (x1 > xs[xs.size() - 1 - k]) fail("right", x1, xs.back(), xs[xs.size() - 1 - k]);
+        if (y0 < ys[k]) fail("bottom", y0, ys.front(), ys[k]);
+        if (y1 > ys[ys.size() - 1 - k]) fail("top", y1, ys.back(), ys[ys.size() - 1 - k]);
+      }
+    }
+  }
+
+  // Two points per fluid element width: stride = round(h_min / 2 / L_e), h_min the smallest
+  // element width (x) over the grid columns the beam spans.
+  [[nodiscard]] Eigen::Index automatic_stride() const {
+    if constexpr (requires(const Fluid& f) { f.grid().x_lines(); }) {
+      const auto& xs = m_fluid.grid().x_lines();
+      double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+      beam_box(x0, x1, y0, y1);
+      double h = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+        if (xs[i + 1] > x0 && xs[i] < x1) h = std::min(h, xs[i + 1] - xs[i]);
+      const double element = m_options.lappet_length / m_options.elements_per_lappet;
+      return std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::llround(0.5 * h / element)));
+    } else {
+      return 1;
+    }
+  }
+
+  void build_points() {
+    const Eigen::Index n = m_options.elements_per_lappet;
+    const Eigen::Index s = std::min<Eigen::Index>(m_stride, n);
+    if (m_options.mode == DomainMode::half) {
+      m_points.add_beam_nodes(s, n, s);
+    } else {
+      // left lappet: the mirror of the right one's nodes centre + s, centre + 2s, ..., tip
+      const std::size_t g = m_points.new_beam_group();
+      std::vector<Eigen::Index> right;
+      for (Eigen::Index k = s;; k += s) {
+        right.push_back(std::min(k, n));
+        if (k >= n) break;
+      }
+      for (auto it = right.rbegin(); it != right.rend(); ++it) m_points.add_beam_point(g, m_centre - *it, m_centre - *it, 0.0);
+      if (m_options.collocate_centre) m_points.add_beam_point(g, m_centre, m_centre, 0.0);
+      for (Eigen::Index k : right) m_points.add_beam_point(g, m_centre + k, m_centre + k, 0.0);
+    }
+  }
+
+  SwimmerOptions m_options;
+  structure_type m_beam;
+  Fluid m_fluid;
+  Coupler m_coupler;
+  Integrator m_integrator;
+  Field m_field;
+  Magnetization m_magnetization;
+  coupling::ImmersedPointSet m_points;
+  Eigen::Index m_centre = 0, m_right_tip = 0, m_left_tip = 0, m_stride = 1;
+  std::size_t m_step = 0;
+  int m_last_iterations = 0;
+};
+
+}  // namespace ephyra

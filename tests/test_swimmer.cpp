@@ -1,0 +1,280 @@
+// Swimmer<Beam, Fluid, Coupler, Integrator> and presets::jellyfishbot on coarse grids and short
+// runs: (1) no field, no motion; (2) the half-domain run (symmetry line) and the full-domain
+// run of the symmetric swimmer agree, and the full-domain solution is mirror symmetric;
+// (3) the collocation constraint u_fluid(X_i) = V_i holds to solver precision during a driven
+// run; (4) bad input (beam outside the grid, beam near a wall, Newton failure) throws the
+// right exception and the history written before a failure is on disk; (5) the stroke drives
+// the swimmer forward, body ahead of the lappet tips (+y; Pramanik et al. 2023, Fig. 3).
+// ctest-labels: unit;swimmer
+// ctest-timeout: 300
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "check.hpp"
+#include "ephyra/beam.hpp"
+#include "ephyra/coupling.hpp"
+#include "ephyra/fluid.hpp"
+#include "ephyra/io.hpp"
+#include "ephyra/magnetics.hpp"
+#include "ephyra/presets.hpp"
+#include "ephyra/swimmer.hpp"
+#include "ephyra/time.hpp"
+
+using namespace ephyra;
+
+namespace {
+
+/// Coarse version of the reference jellyfishbot: 20 elements per lappet (0.05 mm), fluid
+/// elements of 0.1 mm at the swimmer, so every node is collocated (two points per element).
+presets::JellyfishbotParameters coarse() {
+  presets::JellyfishbotParameters p;
+  p.beam_elements = 40;
+  p.fluid_fine_size = 0.1e-3;
+  p.fluid_coarse_size = 0.4e-3;
+  p.fluid_growth = 1.3;
+  p.refine_below = 0.7e-3;
+  p.refine_above = 0.9e-3;
+  p.refine_beyond_tip = 0.2e-3;
+  // tight and stagnation-free Newton, so both modes converge to the same precision
+  p.coupling.tolerance = 1e-11;
+  p.coupling.stagnation_tolerance = 1e-10;
+  return p;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// (1) With B = 0 nothing loads the swimmer: starting at rest it stays at rest (the exact
+// solution of the homogeneous problem). One cycle at f_m = 20 Hz, dt = 0.5 ms (100 steps).
+void zero_field() {
+  presets::JellyfishbotParameters p = coarse();
+  p.field_range = 0.0;
+  p.actuation_frequency = 20.0;
+  p.time_step = 5e-4;
+  auto s = presets::jellyfishbot(p);
+  const Vector2 body0 = s.body_position(), tip0 = s.tip_position();
+  s.integrate(s.steps_per_cycle());
+  const double body = (s.body_position() - body0).norm(), tip = (s.tip_position() - tip0).norm();
+  std::cout << "zero field: " << s.step_count() << " steps (one cycle at 20 Hz): |body displacement| = " << body
+            << " m, |tip displacement| = " << tip << " m\n";
+  EPHYRA_CHECK(s.step_count() == 100);
+  EPHYRA_CHECK(body < 1e-12);
+  EPHYRA_CHECK(tip < 1e-12);
+}
+
+// (2) + (3) The symmetric swimmer on the half domain (symmetry line, Support::symmetry at the
+// centre) and on the mirrored full grid (both lappets, centre free). The half-domain problem is
+// the symmetric restriction of the full one (same grid lines, same collocation points), so the
+// two agree up to the Newton tolerance accumulated over the run: with a relative step residual
+// <= 1e-10 (stagnation bound) over 60 steps the positions may differ by about 60 x 1e-10 of the
+// tip excursion; the tolerance below is 1e-6 of it.
+void half_versus_full() {
+  presets::JellyfishbotParameters p = coarse();
+  p.actuation_frequency = 20.0;  // 60 steps of 0.25 ms: relaxation (15 ms) and into the contraction
+  p.time_step = 2.5e-4;
+  const std::size_t steps = 60;
+  auto half = presets::jellyfishbot(p, DomainMode::half);
+  auto full = presets::jellyfishbot(p, DomainMode::full);
+  EPHYRA_CHECK(half.points().size() == 20 && full.points().size() == 40);
+
+  // the constraint at every collocated node after every step of the half run
+  double worst_constraint = 0;
+  auto constraint = [&](const presets::JellyfishbotSwimmer& sw, double) {
+    double worst = 0, scale = 0;
+    for (const auto& pt : sw.points().points()) {
+      const Vector2 v = sw.beam().node_velocity(pt.node_a);
+      worst = std::max(worst, (sw.fluid().interpolate_velocity(sw.beam().node_position(pt.node_a)) - v).norm());
+      scale = std::max(scale, v.norm());
+    }
+    if (scale > 0) worst_constraint = std::max(worst_constraint, worst / scale);
+  };
+  double worst_position = 0, worst_mirror = 0, excursion = 0;
+  double half_time = 0, full_time = 0;
+  for (std::size_t n = 0; n < steps; ++n) {
+    const auto a = std::chrono::steady_clock::now();
+    half.integrate(1, constraint);
+    const auto b = std::chrono::steady_clock::now();
+    full.integrate(1);
+    full_time += seconds_since(b);
+    half_time += std::chrono::duration<double>(b - a).count();
+    excursion = std::max(excursion, (half.tip_in_body_frame() - Vector2(0.5 * p.swimmer_length, 0)).norm());
+    worst_position = std::max({worst_position, (half.body_position() - full.body_position()).norm(),
+                               (half.tip_in_body_frame() - full.tip_in_body_frame()).norm()});
+    const Vector2 c = full.body_position(), r = full.tip_position() - c, l = full.left_tip_position() - c;
+    worst_mirror = std::max({worst_mirror, std::abs(c.x()), std::abs(r.x() + l.x()), std::abs(r.y() - l.y()),
+                             std::abs(full.beam().node_rotation(full.centre_node()))  * p.swimmer_length});
+  }
+  std::cout << "half vs full (" << steps << " steps of " << p.time_step << " s): tip excursion " << excursion
+            << " m, body y " << half.body_position().y() << " m; max |half - full| (body, tip in body frame) "
+            << worst_position << " m; max mirror defect (centre x, tip x sum, tip y diff, L theta_c) " << worst_mirror
+            << " m; max |u(X_i) - V_i| / max|V| " << worst_constraint << "\n"
+            << "  cost per step: half " << 1e3 * half_time / steps << " ms (" << half.fluid().num_dofs()
+            << " fluid dofs), full " << 1e3 * full_time / steps << " ms (" << full.fluid().num_dofs()
+            << " fluid dofs); Newton iterations of the last step " << half.last_iterations() << " / "
+            << full.last_iterations() << "\n";
+  EPHYRA_CHECK(excursion > 0.05 * p.swimmer_length);  // the field did bend the lappets
+  EPHYRA_CHECK(worst_position < 1e-6 * excursion);
+  EPHYRA_CHECK(worst_mirror < 1e-6 * excursion);
+  EPHYRA_CHECK(worst_constraint < 1e-9);
+}
+
+// A field that is zero until t_on and then jumps to b_on (along +y): a test waveform.
+struct SwitchedField {
+  double t_on = 0;
+  double b_on = 0;
+  [[nodiscard]] double amplitude(double t) const { return t >= t_on ? b_on : 0.0; }
+  [[nodiscard]] Vector2 field(double t) const { return Vector2(0.0, amplitude(t)); }
+};
+
+// (4) bad input
+void bad_input() {
+  // beam outside the grid: a half-domain grid 0.8 mm wide for a 1 mm lappet
+  {
+    fluid::BoundaryConditions bc;
+    bc.left = fluid::BoundaryCondition::symmetry();
+    bc.right = bc.bottom = fluid::BoundaryCondition::no_slip();
+    bc.top = fluid::BoundaryCondition::traction_free();
+    SwimmerOptions o;
+    o.elements_per_lappet = 20;
+    bool named = false;
+    try {
+      presets::JellyfishbotSwimmer s(o, [&] { return fluid::TaylorHoodFluid(fluid::RectilinearGrid::uniform(0, 0.8e-3, 8, -1e-3, 1e-3, 20), bc); },
+                                     coupling::LagrangeMultiplierCoupling{}, time::Newmark{}, magnetics::JellyfishStroke{},
+                                     magnetics::TrigonometricMagnetization{});
+    } catch (const InvalidParameter& e) {
+      std::cout << "beam outside the grid: " << e.what() << "\n";
+      named = std::string(e.what()).find("swimmer.beam node") != std::string::npos;
+    }
+    EPHYRA_CHECK(named);
+  }
+  // within two fluid elements of the side wall: tip at 1 mm, wall at 1.15 mm, elements 0.1 mm
+  {
+    presets::JellyfishbotParameters p = coarse();
+    p.lateral_proximity = 0.15e-3;
+    p.domain_width = p.swimmer_length + 2 * p.lateral_proximity;
+    p.refine_beyond_tip = 0.15e-3;
+    bool named = false;
+    try {
+      auto s = presets::jellyfishbot(p);
+    } catch (const InvalidParameter& e) {
+      std::cout << "near the wall: " << e.what() << "\n";
+      named = std::string(e.what()).find("swimmer.wall_clearance") != std::string::npos &&
+              std::string(e.what()).find("right") != std::string::npos;
+    }
+    EPHYRA_CHECK(named);
+    // and with the reference 1.5 mm gap it is accepted
+    p = coarse();
+    bool accepted = true;
+    try {
+      auto s = presets::jellyfishbot(p);
+    } catch (const InvalidParameter&) {
+      accepted = false;
+    }
+    EPHYRA_CHECK(accepted);
+  }
+  // Newton failure: max_iterations = 1 with a tight tolerance. At rest in zero field the
+  // residual is exactly zero (converged with no iteration); when the field switches on at
+  // step 6 one Newton update cannot reach 1e-12: SolverFailure at t = 6 dt, step 6.
+  {
+    const presets::JellyfishbotParameters p = coarse();
+    coupling::CouplingOptions co;
+    co.max_iterations = 1;
+    co.tolerance = 1e-12;
+    co.stagnation_tolerance = 1e-12;
+    SwimmerOptions o;
+    o.elements_per_lappet = 20;
+    o.time_step = 1e-4;
+    using Failing = Swimmer<beam::CorotationalBeam, fluid::TaylorHoodFluid, coupling::LagrangeMultiplierCoupling,
+                            time::Newmark, SwitchedField, magnetics::TrigonometricMagnetization>;
+    Failing s(o,
+              [&] {
+                return fluid::TaylorHoodFluid(presets::jellyfishbot_grid(p, DomainMode::half),
+                                              presets::jellyfishbot_boundaries(p, DomainMode::half));
+              },
+              coupling::LagrangeMultiplierCoupling(co), time::Newmark{}, SwitchedField{5.5e-4, 10e-3},
+              magnetics::TrigonometricMagnetization{});
+    const auto path = std::filesystem::temp_directory_path() / "ephyra_test_swimmer_failure.csv";
+    HistoryRecorder history(path, 1000);  // nothing flushed by the interval: only the failure path flushes
+    bool thrown = false;
+    double t_fail = 0, residual = 0;
+    std::size_t step_fail = 0;
+    try {
+      s.integrate(20, history);
+    } catch (const SolverFailure& e) {
+      thrown = true;
+      t_fail = e.time();
+      step_fail = e.step();
+      residual = e.residual();
+      std::cout << "forced Newton failure: " << e.what() << "\n";
+    }
+    EPHYRA_CHECK(thrown);
+    EPHYRA_CHECK_NEAR(t_fail, 6e-4, 1e-12);
+    EPHYRA_CHECK(step_fail == 6);
+    EPHYRA_CHECK(residual > 1e-12);
+    // on disk and parseable: the initial level and the 5 completed steps, t_n = n dt
+    const io::CsvTable table = io::read_csv(path);
+    std::cout << "  history on disk: " << table.row_count() << " rows\n";
+    EPHYRA_CHECK(table.row_count() == 6);
+    if (table.row_count() == 6) {
+      const Vector t = table.column("t");
+      for (Eigen::Index i = 0; i < 6; ++i) EPHYRA_CHECK_NEAR(t[i], 1e-4 * static_cast<double>(i), 1e-15);
+      EPHYRA_CHECK(table.column("newton_iterations").maxCoeff() <= 1.0);
+    }
+    std::filesystem::remove(path);
+  }
+  // bad options name the parameter
+  {
+    presets::JellyfishbotParameters p = coarse();
+    p.beam_elements = 41;
+    EPHYRA_CHECK_THROWS(p.validate(), InvalidParameter);
+    p = coarse();
+    p.domain_width = 4e-3;  // inconsistent with L + 2 x lateral proximity = 5 mm
+    EPHYRA_CHECK_THROWS(p.validate(), InvalidParameter);
+    EPHYRA_CHECK_THROWS(presets::table_fluid(presets::TableFluid::water, 10.0), InvalidParameter);
+  }
+}
+
+// (5) One coarse cycle of the reference stroke (f_m = 5 Hz, dt = 0.5 ms: 400 steps): the
+// swimmer must move in +y, body ahead of the lappet tips (the paper's jellyfishbot swims with
+// its body first, the lappets sweeping down in the contraction: Pramanik et al. 2023, Sec. III C,
+// Fig. 3). Only the direction is asserted: the stroke's shape is uncalibrated (presets/jellyfishbot.hpp).
+void swims_forward() {
+  presets::JellyfishbotParameters p = coarse();
+  p.time_step = 5e-4;
+  auto s = presets::jellyfishbot(p);
+  const double y0 = s.body_position().y();
+  const auto t0 = std::chrono::steady_clock::now();
+  double tip_y_min = 0, tip_y_max = 0;
+  int max_it = 0;
+  s.integrate(s.steps_per_cycle(), [&](const presets::JellyfishbotSwimmer& sw, double) {
+    tip_y_min = std::min(tip_y_min, sw.tip_in_body_frame().y());
+    tip_y_max = std::max(tip_y_max, sw.tip_in_body_frame().y());
+    max_it = std::max(max_it, sw.last_iterations());
+  });
+  const double elapsed = seconds_since(t0);
+  const double d = s.body_position().y() - y0;
+  std::cout << "one cycle at 5 Hz (" << s.step_count() << " steps of " << p.time_step << " s, "
+            << 1e3 * elapsed / double(s.step_count()) << " ms/step): body displacement " << d
+            << " m, mean speed " << d * p.actuation_frequency << " m/s (uncalibrated stroke; paper 2.07e-3 m/s);"
+            << " tip y in body frame in [" << tip_y_min << ", " << tip_y_max << "] m; max Newton iterations " << max_it
+            << "\n";
+  EPHYRA_CHECK(d > 0);
+  EPHYRA_CHECK(tip_y_min < 0);  // the lappet tips sweep below the body in the contraction
+}
+
+}  // namespace
+
+int main() {
+  std::cout << std::unitbuf;
+  zero_field();
+  half_versus_full();
+  bad_input();
+  swims_forward();
+  return ephyra::test::report();
+}
