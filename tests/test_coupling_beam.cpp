@@ -6,7 +6,7 @@
 // (2) energy balance with the trapezoidal rule (Newmark 1/2, 1/4): work of the load =
 // beam energy + fluid kinetic energy + viscous dissipation int 2 mu eps:eps; (3) quasi-static
 // limit: the coupled motion settles on the static beam solution (BeamStructure::solve_static)
-// with decaying multipliers; Newton iterations of the coupled step are reported and bounded.
+// (Newmark of the paper and generalized-alpha with Navier-Stokes); Newton iterations of the coupled step are reported and bounded.
 // ctest-labels: unit;coupling
 // ctest-timeout: 300
 #include <Eigen/Eigenvalues>
@@ -40,10 +40,11 @@ double load(double t) {
   return tip_force * 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_time));
 }
 
-fluid::StokesFluid make_fluid() {
+template <class Fluid = fluid::StokesFluid>
+Fluid make_fluid() {
   fluid::BoundaryConditions bc;
   bc.bottom = bc.top = bc.left = bc.right = BoundaryCondition::no_slip();
-  return fluid::StokesFluid(
+  return Fluid(
       fluid::RectilinearGrid::uniform(-0.75e-3, 2.25e-3, fluid_elements, -1.5e-3, 1.5e-3, fluid_elements), bc);
 }
 
@@ -169,7 +170,8 @@ void energy_balance() {
   EPHYRA_CHECK(max_it <= 8);
 }
 
-void quasi_static_limit() {
+template <class Fluid, class Integrator>
+void quasi_static_limit(const Integrator& integrator, const char* label, double lambda_bound) {
   // the static reference: the same beam and tip force in vacuum, no fluid
   Structure s = make_beam();
   const Eigen::Index tip = s.node_count() - 1;
@@ -179,28 +181,32 @@ void quasi_static_limit() {
 
   const double dt = 1e-2;
   const int steps = 250;  // 2.5 s: the slow (viscous) relaxation time of the lappet is ~0.1 s
-  const time::Newmark paper;  // gamma = 1, beta = 1/2: dissipative, the paper's default
-  fluid::StokesFluid f = make_fluid();
-  f.setup(paper, dt);
+  Fluid f = make_fluid<Fluid>();
+  f.setup(integrator, dt);
   Structure b = make_beam();
   coupling::ImmersedPointSet pts;
   pts.add_beam_nodes(0, tip);
   coupling::LagrangeMultiplierCoupling lm;
   int max_it = 0;
+  double v_previous = 0;
   for (int n = 0; n < steps; ++n) {
     b.set_nodal_load(tip, Vector2(0.0, load((n + 1) * dt)));
-    const auto& d = lm.step(f, b, paper, pts, n * dt, dt);
+    const auto& d = lm.step(f, b, integrator, pts, n * dt, dt);
     max_it = std::max(max_it, d.iterations);
+    if (n == steps - 2) v_previous = b.node_velocity(tip).y();
   }
   const double err = (b.node_position(tip) - tip_static).norm() / std::abs(tip_static.y());
   const double lambda = lm.multipliers().lpNorm<Eigen::Infinity>();
-  std::cout << "quasi-static limit: tip " << b.node_position(tip).transpose() << " vs static "
+  std::cout << "quasi-static limit (" << label << "): tip " << b.node_position(tip).transpose() << " vs static "
             << tip_static.transpose() << " m, relative error " << err << ", max |lambda| / |F| = "
-            << lambda / std::abs(tip_force) << ", max Newton iterations " << max_it << "\n";
+            << lambda / std::abs(tip_force) << ", tip velocity of the last two steps " << v_previous << ", "
+            << b.node_velocity(tip).y() << " m/s, max Newton iterations " << max_it << "\n";
   EPHYRA_CHECK(err < 1e-6);
-  // the multipliers decay with the residual flow (about 1e-4 |F| at 2.5 s, halving in ~2.5 s
-  // more: a slow, nearly force-free leak mode that does not move the beam); bounded only:
-  EPHYRA_CHECK(lambda < 1e-2 * std::abs(tip_force));
+  // Newmark(1, 1/2) moves positions by the trapezoidal rule, d_{n+1} - d_n = dt (v_n + v_{n+1})/2,
+  // so a velocity alternating in sign from step to step leaves the beam where it is; coupled
+  // to the fluid that mode decays only by ~0.4 % per 10 ms step here (the velocities and
+  // multipliers ring at ~1e-4 of the load after 2.5 s). Generalized-alpha damps it.
+  EPHYRA_CHECK(lambda < lambda_bound * std::abs(tip_force));
   EPHYRA_CHECK(max_it <= 8);
   // it did deflect (a large-rotation, nonlinear static state)
   EPHYRA_CHECK(std::abs(tip_static.y()) > 0.1 * beam_length);
@@ -259,7 +265,9 @@ void over_collocation() {
 int main() {
   std::cout << std::unitbuf;
   energy_balance();
-  quasi_static_limit();
+  quasi_static_limit<fluid::StokesFluid>(time::Newmark{}, "Stokes, Newmark 1, 1/2 (paper)", 1e-2);
+  quasi_static_limit<fluid::TaylorHoodFluid>(time::GeneralizedAlpha(time::GeneralizedAlphaParameters{0.5}),
+                                             "Navier-Stokes, generalized-alpha rho_inf 0.5", 1e-10);
   over_collocation();
   return ephyra::test::report();
 }
