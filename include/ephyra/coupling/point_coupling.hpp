@@ -210,7 +210,6 @@ class SchurPointCoupling {
       m_position.setZero(m);
       m_s.setZero(m, m);
       m_h.setZero(m, m);
-      m_ldlt = Eigen::LDLT<Matrix>(m);
       m_stencil_dof.assign(static_cast<std::size_t>(np), {});
       m_stencil_slot.assign(static_cast<std::size_t>(np), {});
       m_stencil_weight.assign(static_cast<std::size_t>(np), {});
@@ -443,10 +442,10 @@ class SchurPointCoupling {
         }
       }
       // G Z is symmetric in exact arithmetic; LDLT reads the lower triangle
-      m_ldlt.compute(m_h);  // reads the lower triangle only
+      m_factor.ldlt.compute(m_h);  // reads the lower triangle only
       m_rc = m_dlambda;
-      if (m_ldlt.info() == Eigen::Success) m_dlambda = m_ldlt.solve(m_rc);
-      if (m_ldlt.info() != Eigen::Success || !m_dlambda.allFinite())
+      if (m_factor.ldlt.info() == Eigen::Success) m_dlambda = m_factor.ldlt.solve(m_rc);
+      if (m_factor.ldlt.info() != Eigen::Success || !m_dlambda.allFinite())
         throw SolverFailure("coupling: singular Schur complement G J^-1 G^T + S: more collocation points than the "
                             "local fluid velocity space can honour (at most 2 per element width, see "
                             "coupling/point_coupling.hpp), or use PenaltyCoupling",
@@ -498,7 +497,19 @@ class SchurPointCoupling {
   Vector m_x0, m_x;
   Vector m_v, m_r1, m_y, m_dv;
   Matrix m_s, m_h, m_z;
-  Eigen::LDLT<Matrix> m_ldlt;
+  // Eigen's LDLT leaves its info flag uninitialised until compute(), so copying a fresh one
+  // reads an indeterminate enum (UBSan): copies of the coupler start with their own factor
+  // instead (it is recomputed every iteration anyway).
+  struct DenseFactor {
+    Eigen::LDLT<Matrix> ldlt;
+    DenseFactor() = default;
+    DenseFactor(const DenseFactor&) {}
+    DenseFactor(DenseFactor&&) noexcept {}
+    DenseFactor& operator=(const DenseFactor&) { return *this; }
+    DenseFactor& operator=(DenseFactor&&) noexcept { return *this; }
+    ~DenseFactor() = default;
+  };
+  DenseFactor m_factor;
   std::vector<std::array<index_type, 18>> m_stencil_dof;
   std::vector<std::array<int, 18>> m_stencil_slot;
   std::vector<std::array<double, 9>> m_stencil_weight;
