@@ -324,55 +324,6 @@ constexpr int static_load_steps() {
   return std::is_same_v<Element, beam::CorotationalBeam> ? 10 : 40;
 }
 
-/// The initial acceleration, M a = f_ext(t) - f_int(d) on the free dofs.
-///
-/// BeamStructure::initialize_acceleration() does this with its banded LDL^T, whose pivot test is
-/// relative to the largest diagonal entry, and that includes the 1 of each clamped dof's identity
-/// row. The von Karman element has no rotary inertia: its rotational mass entries are about 1e-15
-/// kg m^2 per metre of depth here, so the library reports a singular mass. Until that is fixed in the library, fall back
-/// to a dense solve of the free block (once per run, outside the time loop).
-template <class Element, class Field>
-void initialize_acceleration(Structure<Element>& s, const MagneticCouple<Field>& c, double t) {
-  try {
-    s.initialize_acceleration(t);
-    return;
-  } catch (const SolverFailure&) {
-    if constexpr (std::is_same_v<Element, beam::CorotationalBeam>) throw;
-  }
-  const Eigen::Index n = s.dof_count();
-  Matrix M = Matrix::Zero(n, n);
-  Vector r = s.nodal_loads() - s.internal_force();
-  typename Element::element_vector fe;
-  typename Element::element_matrix ke, me;
-  const auto couple = [&](double arc, double theta) { return c(t, arc, theta); };
-  for (Eigen::Index e = 0; e < s.element_count(); ++e) {
-    fe.setZero();
-    ke.setZero();
-    me.setZero();
-    const typename Element::element_vector q = s.configuration().template segment<6>(3 * e);
-    s.element().add_distributed_couple(s.state(e), q, s.reference_arc_length(e), couple, fe, ke);
-    s.element().add_mass(s.state(e), me);
-    r.template segment<6>(3 * e) += fe;
-    M.template block<6, 6>(3 * e, 3 * e) += me;
-  }
-  std::vector<Eigen::Index> free;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (!s.is_constrained(i)) free.push_back(i);
-  const auto nf = static_cast<Eigen::Index>(free.size());
-  Matrix Mf(nf, nf);
-  Vector rf(nf);
-  for (Eigen::Index a = 0; a < nf; ++a) {
-    rf(a) = r(free[a]);
-    for (Eigen::Index b = 0; b < nf; ++b) Mf(a, b) = M(free[a], free[b]);
-  }
-  const Eigen::LDLT<Matrix> ldlt(Mf);
-  if (ldlt.info() != Eigen::Success) throw SolverFailure("dense mass solve failed", t, s.step_count(), 0.0);
-  const Vector af = ldlt.solve(rf);
-  Vector a = Vector::Zero(n);
-  for (Eigen::Index k = 0; k < nf; ++k) a(free[k]) = af(k);
-  s.set_acceleration(a);
-}
-
 /// Newton tolerance of a transient step, relative to the largest element force (the couple's
 /// nodal forces, ~A M B). Not the structure's default 1e-10: rounding leaves a residual floor
 /// that grows with refinement, apparently from the chord angle, like EI eps |x| / L0^3 (measured about 5e-11 of the scale
@@ -386,7 +337,7 @@ template <class Element, class Field, class Integrator, class Observer>
 void integrate(Structure<Element>& s, const MagneticCouple<Field>& c, const Integrator& integrator, double dt,
                long steps, Observer&& obs) {
   const double t0 = s.time();
-  initialize_acceleration(s, c, t0);
+  s.initialize_acceleration(t0);  // M a = f_ext - f_int on the free dofs
   obs(sample(s, c, t0, 0));
   for (long n = 0; n < steps; ++n) {
     const double t_n = t0 + static_cast<double>(n) * dt;
