@@ -1,0 +1,331 @@
+// The jellyfishbot of Pramanik, Verstappen & Onck (Phys. Rev. E 107, 014607, 2023) swimming in
+// its reference fluid: the whole library at work (presets::jellyfishbot = corotational beam +
+// Taylor-Hood Navier-Stokes fluid + Lagrange-multiplier coupling + Newmark), per-cycle kinematics.
+//
+// The story
+// ---------
+// A 2 mm strip of hard-magnetic elastomer, its two lappets magnetized along their length by
+// the paper's Eq. 8-9, sits in a 5 x 4 mm channel of viscous fluid (mu = 0.1 Pa s). A uniform
+// vertical field B0(t) rises slowly (relaxation: the lappets bend up), falls sharply
+// (contraction: they sweep down and push fluid down) and holds (glide: the swimmer coasts).
+// The swimmer moves up, body first. The fluid grid travels with the body (co-moving frame), and
+// by default only the right half is simulated, with a symmetry line through the body.
+//
+// What the program does: prints the parameters and the paper's nondimensional numbers
+// (analysis::nondimensional_numbers), runs the requested cycles while recording the history
+// (CSV) and, optionally, VTK frames for ParaView, then prints the per-cycle kinematics table
+// (analysis::analyse_swimming: displacement d, speed c, C = c / 2.07 mm/s, phase
+// displacements, glide ratio, NAS) and writes two SVG plots: the tip loop in the body frame
+// and the body displacement against time.
+//
+// Be warned: the stroke's free shape parameters are NOT calibrated (presets/jellyfishbot.hpp);
+// the speed this program reports is that of the library's default waveform, not the paper's.
+// The default run is a coarse, quick look (2 cycles, 0.1 mm fluid elements at the swimmer,
+// 40 beam elements, dt = 0.25 ms); the paper's discretisation is --elements 100 --dt 1e-4 with a
+// finer grid (--fine-size), at a much higher cost.
+//
+// `--validate` runs fast checks against independent references: the half-domain swimmer and the
+// mirrored full-domain swimmer agree to solver precision, the full solution is mirror symmetric,
+// the fluid velocity at the collocation points equals the beam's, and a zero field moves nothing.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ephyra/analysis.hpp"
+#include "ephyra/errors.hpp"
+#include "ephyra/io.hpp"
+#include "ephyra/presets.hpp"
+#include "ephyra/swimmer.hpp"
+
+namespace {
+
+using namespace ephyra;
+
+struct Options {
+  presets::JellyfishbotParameters swimmer = [] {
+    presets::JellyfishbotParameters p;
+    p.beam_elements = 40;
+    p.time_step = 2.5e-4;
+    p.fluid_fine_size = 0.1e-3;
+    p.fluid_coarse_size = 0.4e-3;
+    p.fluid_growth = 1.3;
+    return p;
+  }();
+  DomainMode mode = DomainMode::half;
+  double cycles = 2.0;
+  int vtk_interval = 0;  // 0: no VTK output
+  std::filesystem::path output_directory = "jellyfishbot_output";
+  bool validate_only = false;
+  bool help = false;
+};
+
+void print_help() {
+  const Options o;
+  std::printf(
+      "jellyfishbot: the magnetic jellyfish-inspired swimmer of Pramanik et al. (2023) in a viscous\n"
+      "fluid; per-cycle kinematics, history CSV, SVG plots, optional VTK frames.\n\n"
+      "Usage: jellyfishbot [options]     (--name value or --name=value)\n\n"
+      "  --cycles N         actuation cycles, in (0, 100]                       default %g\n"
+      "  --frequency F      f_m (Hz), > 0                                        default %g Hz\n"
+      "  --field-range B    max - min of B0 over a cycle (T), >= 0               default %g T\n"
+      "  --dt DT            time step (s), > 0                                   default %g s\n"
+      "  --elements N       beam elements on the whole swimmer, even, >= 2       default %d\n"
+      "  --fine-size H      fluid element size at the swimmer (m), > 0           default %g m\n"
+      "  --mode M           half (symmetry line) or full                         default half\n"
+      "  --bottom B         at-rest (u = 0) or moving (u = frame velocity)       default at-rest\n"
+      "  --variant S        Table I stroke split S1..S9                          default S1\n"
+      "  --fluid F          Table II fluid: castor-oil, reference, vegetable-oil, blood, water\n"
+      "                     (sets mu and the field prefactor k at --frequency; give --frequency first)\n"
+      "  --vtk-interval K   write fluid and beam VTK frames every K steps (0 = none)  default 0\n"
+      "  --output DIR       output directory (created if missing)                default ./%s\n"
+      "  --validate         fast checks against independent references; exit 1 on failure\n"
+      "  --help             this text\n\n"
+      "The stroke's free shape parameters are uncalibrated (see presets/jellyfishbot.hpp).\n"
+      "Exit codes: 0 ok, 1 failure, 2 bad command line.\n",
+      o.cycles, o.swimmer.actuation_frequency, o.swimmer.field_range, o.swimmer.time_step, o.swimmer.beam_elements,
+      o.swimmer.fluid_fine_size, o.output_directory.string().c_str());
+}
+
+double parse_number(std::string_view option, const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InvalidParameter(std::string(option) + " = '" + text + "': must be a number");
+  return value;
+}
+
+Options parse_command_line(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      o.help = true;
+      continue;
+    }
+    if (arg == "--validate") {
+      o.validate_only = true;
+      continue;
+    }
+    std::string value;
+    bool has_value = false;
+    if (const auto eq = arg.find('='); eq != std::string::npos) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      has_value = true;
+    }
+    const auto take = [&]() -> const std::string& {
+      if (!has_value) {
+        if (i + 1 >= argc) throw InvalidParameter(arg + ": missing value (see --help)");
+        value = argv[++i];
+      }
+      return value;
+    };
+    auto& p = o.swimmer;
+    if (arg == "--cycles") o.cycles = parse_number(arg, take());
+    else if (arg == "--frequency") p.actuation_frequency = parse_number(arg, take());
+    else if (arg == "--field-range") p.field_range = parse_number(arg, take());
+    else if (arg == "--dt") p.time_step = parse_number(arg, take());
+    else if (arg == "--elements") {
+      const double e = parse_number(arg, take());
+      if (e != std::floor(e) || !(std::abs(e) < 1e6)) throw InvalidParameter("--elements = '" + value + "': must be an integer");
+      p.beam_elements = static_cast<int>(e);
+    } else if (arg == "--fine-size") p.fluid_fine_size = parse_number(arg, take());
+    else if (arg == "--mode") {
+      const std::string& m = take();
+      if (m == "half") o.mode = DomainMode::half;
+      else if (m == "full") o.mode = DomainMode::full;
+      else throw InvalidParameter("--mode = '" + m + "': must be half or full");
+    } else if (arg == "--bottom") {
+      const std::string& m = take();
+      if (m == "at-rest") p.bottom = presets::BottomBoundary::at_rest;
+      else if (m == "moving") p.bottom = presets::BottomBoundary::moving_with_frame;
+      else throw InvalidParameter("--bottom = '" + m + "': must be at-rest or moving");
+    } else if (arg == "--variant") {
+      const std::string& v = take();
+      if (v.size() != 2 || v[0] != 'S' || v[1] < '1' || v[1] > '9')
+        throw InvalidParameter("--variant = '" + v + "': must be one of S1 .. S9 (Table I)");
+      p.apply(static_cast<presets::StrokeVariant>(v[1] - '1'));
+    } else if (arg == "--fluid") {
+      const std::string& f = take();
+      if (f == "castor-oil") p.apply(presets::TableFluid::castor_oil);
+      else if (f == "reference") p.apply(presets::TableFluid::reference);
+      else if (f == "vegetable-oil") p.apply(presets::TableFluid::vegetable_oil);
+      else if (f == "blood") p.apply(presets::TableFluid::blood);
+      else if (f == "water") p.apply(presets::TableFluid::water);
+      else throw InvalidParameter("--fluid = '" + f + "': must be castor-oil, reference, vegetable-oil, blood or water");
+    } else if (arg == "--vtk-interval") {
+      const double k = parse_number(arg, take());
+      if (k != std::floor(k) || k < 0 || k > 1e7) throw InvalidParameter("--vtk-interval = '" + value + "': must be an integer >= 0");
+      o.vtk_interval = static_cast<int>(k);
+    } else if (arg == "--output") {
+      o.output_directory = take();
+      if (o.output_directory.empty()) throw InvalidParameter("--output = '': must be a directory name");
+    } else
+      throw InvalidParameter("unknown option '" + arg + "' (see --help)");
+  }
+  require_in_open_closed("--cycles", o.cycles, 0.0, 100.0);
+  o.swimmer.validate();
+  return o;
+}
+
+void print_parameters(const Options& o) {
+  const auto& p = o.swimmer;
+  std::printf("jellyfishbot (Pramanik, Verstappen & Onck 2023), %s domain\n", o.mode == DomainMode::half ? "half" : "full");
+  std::printf("  E = %g Pa, L = %g mm (lappets %g mm), h = %g mm, rho = %g kg/m^3\n", p.youngs_modulus,
+              p.swimmer_length * 1e3, 0.5 * p.swimmer_length * 1e3, p.thickness * 1e3, p.density);
+  std::printf("  fluid mu = %g Pa s, rho_f = %g kg/m^3; domain %g x %g mm, bottom %s; Re = %.3g\n", p.fluid_viscosity,
+              p.fluid_density, p.domain_width * 1e3, p.domain_height * 1e3,
+              p.bottom == presets::BottomBoundary::at_rest ? "at rest (u = 0)" : "moving with the frame", p.reynolds_number());
+  std::printf("  stroke f_m = %g Hz, range %g mT x k = %g, split %.4g / %.4g / %.4g (UNCALIBRATED shape)\n",
+              p.actuation_frequency, p.field_range * 1e3, p.field_prefactor, p.relaxation_fraction,
+              p.contraction_fraction, p.glide_fraction);
+  std::printf("  beam %d elements, dt = %g s, Newmark gamma = %g beta = %g; fluid elements %g mm at the swimmer\n",
+              p.beam_elements, p.time_step, p.newmark_gamma, p.newmark_beta, p.fluid_fine_size * 1e3);
+  analysis::NondimensionalParameters nd;
+  nd.youngs_modulus = p.youngs_modulus;
+  nd.thickness = p.thickness;
+  nd.swimmer_length = p.swimmer_length;
+  nd.density = p.density;
+  nd.fluid_viscosity = p.fluid_viscosity;
+  nd.fluid_density = p.fluid_density;
+  nd.actuation_frequency = p.actuation_frequency;
+  nd.channel_width = p.domain_width;
+  nd.magnetization = p.magnetization.tangential.m0;
+  nd.magnetic_field = std::max(p.field_range * p.field_prefactor, 1e-12);
+  const auto n = analysis::nondimensional_numbers(nd);
+  std::printf("  nondimensional: F_n = %.4g, I_n = %.4g, M_n = %.4g, R_n = %.4g, D_n = %.4g\n", n.fluid_number,
+              n.inertia_number, n.magnetic_number, n.flapping_reynolds, n.diffusion_reynolds);
+}
+
+int run(const Options& o) {
+  print_parameters(o);
+  std::filesystem::create_directories(o.output_directory);
+  const auto& p = o.swimmer;
+  auto s = presets::jellyfishbot(p, o.mode);
+  const auto steps = static_cast<std::size_t>(std::llround(o.cycles / (p.actuation_frequency * p.time_step)));
+  std::printf("  %lld fluid unknowns, %zu collocation points (every %lld node(s)), %zu steps\n",
+              static_cast<long long>(s.fluid().num_dofs()), s.points().size(),
+              static_cast<long long>(s.collocation_stride()), steps);
+  const auto history_path = o.output_directory / "history.csv";
+  HistoryRecorder history(history_path, std::max<std::size_t>(1, s.steps_per_cycle()));
+  ProgressObserver progress(steps, std::max<std::size_t>(1, steps / 50));
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.vtk_interval > 0) {
+    VtkObserver vtk(o.output_directory / "vtk", static_cast<std::size_t>(o.vtk_interval));
+    s.integrate(steps, history, progress, vtk);
+  } else {
+    s.integrate(steps, history, progress);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("  %zu steps in %.1f s wall: %.2f ms per step\n", steps, wall, 1e3 * wall / double(steps));
+
+  // kinematics from the history on disk (the same numbers a user's own script would read)
+  const io::CsvTable h = io::read_csv(history_path);
+  const Vector t = h.column("t"), y = h.column("body_y"), tx = h.column("tip_x_body"), ty = h.column("tip_y_body");
+  analysis::StrokeCycle cycle{p.actuation_frequency, p.relaxation_fraction, p.contraction_fraction, p.glide_fraction, 0.0};
+  const auto k = analysis::analyse_swimming(t, y, tx, ty, h.column("tip_axis_distance"), cycle);
+  std::printf("\n  cycle   d (mm)    c (mm/s)   C      r (mm)    k (mm)    g (mm)    GR      NAS\n");
+  for (const auto& c : k.cycles)
+    std::printf("  %5d  %8.4f  %9.4f  %5.3f  %8.4f  %8.4f  %8.4f  %6.3f  %6.3f\n", c.cycle, c.displacement * 1e3,
+                c.mean_speed * 1e3, c.normalised_speed, c.relaxation_displacement * 1e3,
+                c.contraction_displacement * 1e3, c.glide_displacement * 1e3, c.glide_ratio, c.normalised_area_swept);
+  if (k.steady.found)
+    std::printf("  steady from cycle %d: c = %.4g mm/s (C = %.3f; paper 2.07 mm/s with its calibrated stroke)\n",
+                k.steady.first_cycle, k.steady_speed * 1e3, k.steady_normalised_speed);
+  else
+    std::printf("  no steady state within %zu cycle(s) (needs >= 3 with a settled displacement)\n", k.cycles.size());
+  std::printf("  self-locking (tip within h/2 of the axis): %s, closest %.4g mm\n", k.self_locking.locked ? "yes" : "no",
+              k.self_locking.min_distance * 1e3);
+
+  io::SvgPlot loop;
+  loop.set_title("tip trajectory in the body frame").set_xlabel("x_tip - x_body (mm)").set_ylabel("y_tip - y_body (mm)");
+  loop.set_equal_aspect(true).add_series("right tip", Vector(tx * 1e3), Vector(ty * 1e3));
+  loop.write(o.output_directory / "tip_loop.svg");
+  io::SvgPlot disp;
+  disp.set_title("body displacement").set_xlabel("t (s)").set_ylabel("y_body (mm)");
+  disp.add_series("body", t, Vector(y * 1e3));
+  disp.write(o.output_directory / "displacement.svg");
+  std::printf("  wrote %s, tip_loop.svg, displacement.svg%s in %s\n", history_path.filename().string().c_str(),
+              o.vtk_interval > 0 ? ", vtk/*.pvd" : "", o.output_directory.string().c_str());
+  return 0;
+}
+
+// ---- --validate -----------------------------------------------------------------------------
+int validate() {
+  int failures = 0;
+  const auto check = [&](bool ok, const char* what) {
+    std::printf("  [%s] %s\n", ok ? "ok" : "FAIL", what);
+    if (!ok) ++failures;
+  };
+  presets::JellyfishbotParameters p = Options{}.swimmer;
+  p.actuation_frequency = 20.0;
+  p.time_step = 2.5e-4;
+  p.coupling.tolerance = 1e-11;
+  p.coupling.stagnation_tolerance = 1e-10;
+  std::printf("validate: 30 steps of %g s at f_m = %g Hz, half and full domain\n", p.time_step, p.actuation_frequency);
+  auto half = presets::jellyfishbot(p, DomainMode::half);
+  auto full = presets::jellyfishbot(p, DomainMode::full);
+  double diff = 0, mirror = 0, excursion = 0, constraint = 0;
+  for (int n = 0; n < 30; ++n) {
+    half.step();
+    full.step();
+    excursion = std::max(excursion, (half.tip_in_body_frame() - Vector2(0.5 * p.swimmer_length, 0)).norm());
+    diff = std::max({diff, (half.body_position() - full.body_position()).norm(),
+                     (half.tip_in_body_frame() - full.tip_in_body_frame()).norm()});
+    const Vector2 c = full.body_position(), r = full.tip_position() - c, l = full.left_tip_position() - c;
+    mirror = std::max({mirror, std::abs(c.x()), std::abs(r.x() + l.x()), std::abs(r.y() - l.y())});
+    double worst = 0, scale = 0;
+    for (const auto& pt : half.points().points()) {
+      const Vector2 v = half.beam().node_velocity(pt.node_a);
+      worst = std::max(worst, (half.fluid().interpolate_velocity(half.beam().node_position(pt.node_a)) - v).norm());
+      scale = std::max(scale, v.norm());
+    }
+    if (scale > 0) constraint = std::max(constraint, worst / scale);
+  }
+  std::printf("  tip excursion %.4g m; |half - full| %.3g m; mirror defect %.3g m; |u(X) - V|/|V| %.3g\n", excursion,
+              diff, mirror, constraint);
+  check(excursion > 0.02 * p.swimmer_length, "the field bends the lappets (tip excursion > 2 % of L)");
+  check(diff < 1e-6 * excursion, "half domain = full domain (symmetric restriction), within 1e-6 of the excursion");
+  check(mirror < 1e-6 * excursion, "full-domain solution mirror symmetric about the body axis");
+  check(constraint < 1e-9, "fluid velocity at the collocation points = beam velocity (relative 1e-9)");
+  p.field_range = 0.0;
+  auto still = presets::jellyfishbot(p, DomainMode::half);
+  still.integrate(30);
+  check((still.body_position()).norm() < 1e-12 && (still.tip_position() - Vector2(0.5 * p.swimmer_length, 0)).norm() < 1e-12,
+        "zero field: the swimmer stays at rest (|displacement| < 1e-12 m)");
+  std::printf("validate: %s\n", failures == 0 ? "all checks passed" : "FAILED");
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse_command_line(argc, argv);
+  } catch (const InvalidParameter& e) {
+    std::fprintf(stderr, "jellyfishbot: %s\n", e.what());
+    return 2;
+  }
+  if (o.help) {
+    print_help();
+    return 0;
+  }
+  try {
+    return o.validate_only ? validate() : run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\njellyfishbot: %s\n", e.what());
+    return 1;
+  }
+}
