@@ -3,8 +3,8 @@
 // run of the symmetric swimmer agree, and the full-domain solution is mirror symmetric;
 // (3) the collocation constraint u_fluid(X_i) = V_i holds to solver precision during a driven
 // run; (4) bad input (beam outside the grid, beam near a wall, Newton failure) throws the
-// right exception and the history written before a failure is on disk; (5) the stroke drives
-// the swimmer forward, body ahead of the lappet tips (+y; Pramanik et al. 2023, Fig. 3).
+// right exception and the history written before a failure is on disk; (5) the stroke moves
+// the swimmer back in the relaxation and forward (+y, body ahead of the tips) in the contraction.
 // ctest-labels: unit;swimmer
 // ctest-timeout: 300
 #include <algorithm>
@@ -14,8 +14,10 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "check.hpp"
+#include "ephyra/analysis.hpp"
 #include "ephyra/beam.hpp"
 #include "ephyra/coupling.hpp"
 #include "ephyra/fluid.hpp"
@@ -59,7 +61,28 @@ void zero_field() {
   p.time_step = 5e-4;
   auto s = presets::jellyfishbot(p);
   const Vector2 body0 = s.body_position(), tip0 = s.tip_position();
-  s.integrate(s.steps_per_cycle());
+  // the observers: history (one row per level, t_n = n dt exactly) and VTK frames every 50 steps
+  const auto dir = std::filesystem::temp_directory_path() / "ephyra_test_swimmer_zero_field";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    HistoryRecorder history(dir / "history.csv", 7);
+    VtkObserver vtk(dir / "vtk", 50);
+    s.integrate(s.steps_per_cycle(), history, vtk, NullObserver{});
+    EPHYRA_CHECK(vtk.frames() == 3);  // levels 0, 50, 100
+  }
+  const io::CsvTable h = io::read_csv(dir / "history.csv");
+  EPHYRA_CHECK(h.row_count() == 101);
+  if (h.row_count() == 101) {
+    const Vector t = h.column("t");
+    double worst_t = 0;
+    for (Eigen::Index n = 0; n <= 100; ++n) worst_t = std::max(worst_t, std::abs(t[n] - 5e-4 * static_cast<double>(n)));
+    EPHYRA_CHECK(worst_t <= 1e-17);  // t0 + n dt, not a running sum
+    EPHYRA_CHECK(h.column("body_y").cwiseAbs().maxCoeff() < 1e-12);
+  }
+  for (const char* f : {"vtk/fluid.pvd", "vtk/beam.pvd", "vtk/fluid_000000.vtu", "vtk/beam_000100.vtu"})
+    EPHYRA_CHECK(std::filesystem::exists(dir / f));
+  std::filesystem::remove_all(dir);
   const double body = (s.body_position() - body0).norm(), tip = (s.tip_position() - tip0).norm();
   std::cout << "zero field: " << s.step_count() << " steps (one cycle at 20 Hz): |body displacement| = " << body
             << " m, |tip displacement| = " << tip << " m\n";
@@ -240,32 +263,49 @@ void bad_input() {
   }
 }
 
-// (5) One coarse cycle of the reference stroke (f_m = 5 Hz, dt = 0.5 ms: 400 steps): the
-// swimmer must move in +y, body ahead of the lappet tips (the paper's jellyfishbot swims with
-// its body first, the lappets sweeping down in the contraction: Pramanik et al. 2023, Sec. III C,
-// Fig. 3). Only the direction is asserted: the stroke's shape is uncalibrated (presets/jellyfishbot.hpp).
+// (5) One coarse cycle of the reference stroke (f_m = 5 Hz, dt = 0.5 ms: 400 steps), phase by
+// phase (analysis::cycle_kinematics on the recorded history). The paper's jellyfishbot moves
+// BACKWARD (down) in the relaxation, when the lappets bend up and "suck up the surrounding fluid"
+// (Pramanik et al. 2023, Sec. III C), and FORWARD (+y, body first) in the contraction, when they
+// sweep down and push fluid down: the tips then trail below the body. Those signs are asserted.
+// The net displacement per cycle depends on the stroke's shape, which is uncalibrated
+// (presets/jellyfishbot.hpp): it is printed, not asserted.
 void swims_forward() {
   presets::JellyfishbotParameters p = coarse();
   p.time_step = 5e-4;
   auto s = presets::jellyfishbot(p);
-  const double y0 = s.body_position().y();
-  const auto t0 = std::chrono::steady_clock::now();
-  double tip_y_min = 0, tip_y_max = 0;
+  const std::size_t steps = s.steps_per_cycle();
+  std::vector<double> t, y, tx, ty;
+  for (auto* v : {&t, &y, &tx, &ty}) v->reserve(steps + 1);
+  double tip_y_min = 0;
   int max_it = 0;
-  s.integrate(s.steps_per_cycle(), [&](const presets::JellyfishbotSwimmer& sw, double) {
-    tip_y_min = std::min(tip_y_min, sw.tip_in_body_frame().y());
-    tip_y_max = std::max(tip_y_max, sw.tip_in_body_frame().y());
+  const auto t0 = std::chrono::steady_clock::now();
+  s.integrate(steps, [&](const presets::JellyfishbotSwimmer& sw, double time) {
+    t.push_back(time);
+    y.push_back(sw.body_position().y());
+    tx.push_back(sw.tip_in_body_frame().x());
+    ty.push_back(sw.tip_in_body_frame().y());
+    if (sw.field().phase_at(time - 0.5 * p.time_step) == magnetics::StrokePhase::contraction)
+      tip_y_min = std::min(tip_y_min, sw.tip_in_body_frame().y());
     max_it = std::max(max_it, sw.last_iterations());
   });
   const double elapsed = seconds_since(t0);
-  const double d = s.body_position().y() - y0;
+  const auto map = [](const std::vector<double>& v) { return Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(v.size())); };
+  const analysis::StrokeCycle cycle{p.actuation_frequency, p.relaxation_fraction, p.contraction_fraction, p.glide_fraction, 0.0};
+  const auto k = analysis::cycle_kinematics(map(t), map(y), map(tx), map(ty), cycle);
+  EPHYRA_CHECK(k.size() == 1);
+  if (k.size() != 1) return;
+  const auto& c = k.front();
   std::cout << "one cycle at 5 Hz (" << s.step_count() << " steps of " << p.time_step << " s, "
-            << 1e3 * elapsed / double(s.step_count()) << " ms/step): body displacement " << d
-            << " m, mean speed " << d * p.actuation_frequency << " m/s (uncalibrated stroke; paper 2.07e-3 m/s);"
-            << " tip y in body frame in [" << tip_y_min << ", " << tip_y_max << "] m; max Newton iterations " << max_it
-            << "\n";
-  EPHYRA_CHECK(d > 0);
-  EPHYRA_CHECK(tip_y_min < 0);  // the lappet tips sweep below the body in the contraction
+            << 1e3 * elapsed / double(s.step_count()) << " ms/step): relaxation " << c.relaxation_displacement
+            << " m, contraction " << c.contraction_displacement << " m, glide " << c.glide_displacement
+            << " m; net d = " << c.displacement << " m (c = " << c.mean_speed
+            << " m/s; uncalibrated stroke, first cycle from rest; paper 2.07e-3 m/s); lowest tip y in the "
+               "contraction "
+            << tip_y_min << " m; NAS " << c.normalised_area_swept << "; max Newton iterations " << max_it << "\n";
+  EPHYRA_CHECK(c.relaxation_displacement < 0);   // backward while the lappets bend up
+  EPHYRA_CHECK(c.contraction_displacement > 0);  // forward (+y) in the power stroke
+  EPHYRA_CHECK(tip_y_min < 0);                   // body ahead of the tips in the contraction
 }
 
 }  // namespace
