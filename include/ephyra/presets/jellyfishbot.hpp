@@ -106,6 +106,14 @@ struct TableFluidData {
 }
 
 /// \brief What the bottom side of the co-moving domain imposes (DESIGN.md "Boundaries").
+///
+/// Default at_rest, on this evidence (examples/jellyfishbot, coarse grid: 40 beam elements,
+/// 0.1 mm fluid elements, dt = 0.25 ms, uncalibrated stroke): with u = w on the bottom the
+/// swimmer runs away, its speed growing about e-fold every 0.03-0.04 s (0.1 m/s at 25 ms, 1.4 m/s
+/// at 0.175 s, then the coupled Newton fails), because a wall that travels with the body removes
+/// the resistance to rigid translation of the body and its fluid column; with u = 0 the body
+/// oscillates about a settled cycle (+-0.3 mm, peak speed 50 mm/s). The moving wall is kept as
+/// an option for a swimmer held or towed at a known speed.
 enum class BottomBoundary {
   at_rest,           ///< u = 0: quiescent far-field fluid / a wall at rest in the lab
   moving_with_frame  ///< u = w: a wall travelling with the swimmer's frame
@@ -127,7 +135,7 @@ struct JellyfishbotParameters {
   double domain_height = 4.0e-3;       ///< H (m)
   double lateral_proximity = 1.5e-3;   ///< gap lappet tip - side wall (m); W/2 = L/2 + this
   double vertical_proximity = 1.5e-3;  ///< gap undeformed swimmer - bottom wall (m)
-  BottomBoundary bottom = BottomBoundary::at_rest;  ///< not chosen on evidence yet (see report)
+  BottomBoundary bottom = BottomBoundary::at_rest;  ///< u = 0 (see BottomBoundary for the evidence)
   // ---- discretisation of the paper (Sec. II G, II A) ----
   int beam_elements = 100;       ///< on the whole swimmer (50 per lappet)
   double time_step = 1.0e-4;     ///< dt (s)
