@@ -110,8 +110,10 @@ struct TableFluidData {
 /// Default at_rest, on this evidence (examples/jellyfishbot, coarse grid: 40 beam elements,
 /// 0.1 mm fluid elements, dt = 0.25 ms, uncalibrated stroke): with u = w on the bottom the
 /// swimmer runs away, its speed growing about e-fold every 0.03-0.04 s (0.1 m/s at 25 ms, 1.4 m/s
-/// at 0.175 s, then the coupled Newton fails), because a wall that travels with the body removes
-/// the resistance to rigid translation of the body and its fluid column; with u = 0 the body
+/// at 0.175 s, then the coupled Newton fails): a wall that travels with the body drives the
+/// fluid column after it, leaving only the side walls to resist. Whether the growth is that
+/// feedback alone or is amplified by the explicit frame lag (w = v_n) was not separated. With
+/// u = 0 the body
 /// oscillates about a settled cycle (+-0.3 mm, peak speed 50 mm/s). The moving wall is kept as
 /// an option for a swimmer held or towed at a known speed.
 enum class BottomBoundary {
