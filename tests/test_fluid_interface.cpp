@@ -263,6 +263,27 @@ void solvers_and_allocation() {
   }
 }
 
+// A fluid moved after set-up keeps its boundary data: the Dirichlet table refers to the
+// sides by index, not by pointers into the moved-from object (a lid with a position- and
+// time-dependent velocity makes any stale reference visible). The moved fluid must step
+// exactly like a twin that stayed in place.
+void moved_fluid_keeps_boundary_data() {
+  fluid::BoundaryConditions bc;
+  bc.left = bc.right = bc.bottom = BoundaryCondition::no_slip();
+  bc.top = BoundaryCondition::velocity([](double x, double, double t, const Vector2&) {
+    return Vector2(std::sin(3.0 * x) * (1.0 + t), 0.0);
+  });
+  fluid::TaylorHoodFluid twin(graded_grid(), bc);
+  fluid::TaylorHoodFluid source(graded_grid(), bc);
+  twin.setup(time::Newmark{}, 1e-3);
+  source.setup(time::Newmark{}, 1e-3);
+  fluid::TaylorHoodFluid moved(std::move(source));
+  twin.advance(3);
+  moved.advance(3);
+  EPHYRA_CHECK(moved.velocity().norm() > 0.0);
+  EPHYRA_CHECK_NEAR(moved.velocity(), twin.velocity(), 1e-14 * twin.velocity().norm());
+}
+
 // generalized-alpha adds the (1 - w_f) K u_n history product: still no allocation
 void generalized_alpha_allocation() {
   fluid::TaylorHoodFluid f(graded_grid(), channel());
@@ -371,6 +392,7 @@ int main() {
   point_queries();
   influence_matrix();
   solvers_and_allocation();
+  moved_fluid_keeps_boundary_data();
   generalized_alpha_allocation();
   vtk_output();
   return ephyra::test::report();

@@ -603,7 +603,9 @@ class BasicTaylorHoodFluid {
   struct Constraint {
     index_type dof;
     int component;                         // 0: x, 1: y, -1: pinned pressure
-    const VelocityFunction* function;      // nullptr: symmetry (u_n = w_n) or pressure pin
+    int side;                              // Side of the velocity function; -1: symmetry (u_n = w_n)
+                                           // or pressure pin. An index, not a pointer into m_bcs,
+                                           // so a moved or copied fluid stays valid.
     double xi, eta;                        // frame coordinates of the node
   };
 
@@ -614,7 +616,7 @@ class BasicTaylorHoodFluid {
 
   void number_constraints() {
     m_constraint_of.assign(static_cast<std::size_t>(m_n), -1);
-    std::vector<std::pair<const VelocityFunction*, int>> owner(static_cast<std::size_t>(m_nv), {nullptr, 0});
+    std::vector<std::pair<int, int>> owner(static_cast<std::size_t>(m_nv), {-1, 0});
     // 0 = free, 1 = velocity function, 2 = symmetry (value w_n)
     auto apply = [&](Side side) {
       const BoundaryCondition& bc = m_bcs.on(side);
@@ -624,10 +626,10 @@ class BasicTaylorHoodFluid {
       for (int k = 0; k < count; ++k) {
         const index_type node = vertical ? velocity_node(line, k) : velocity_node(k, line);
         if (bc.kind == BoundaryCondition::Kind::velocity) {
-          for (int c = 0; c < 2; ++c) owner[static_cast<std::size_t>(2 * node + c)] = {&bc.velocity_function, 1};
+          for (int c = 0; c < 2; ++c) owner[static_cast<std::size_t>(2 * node + c)] = {static_cast<int>(side), 1};
         } else if (bc.kind == BoundaryCondition::Kind::symmetry) {
           const int c = vertical ? 0 : 1;
-          owner[static_cast<std::size_t>(2 * node + c)] = {nullptr, 2};
+          owner[static_cast<std::size_t>(2 * node + c)] = {-1, 2};
         }
       }
     };
@@ -640,12 +642,12 @@ class BasicTaylorHoodFluid {
           const auto& o = owner[static_cast<std::size_t>(dof)];
           if (o.second == 0) continue;
           m_constraint_of[static_cast<std::size_t>(dof)] = static_cast<int>(m_constraints.size());
-          m_constraints.push_back({dof, c, o.second == 1 ? o.first : nullptr, m_grid.node_x(i), m_grid.node_y(j)});
+          m_constraints.push_back({dof, c, o.second == 1 ? o.first : -1, m_grid.node_x(i), m_grid.node_y(j)});
         }
     if (m_bcs.pressure_level_free()) {
       const index_type dof = m_nv + pressure_node(0, 0);
       m_constraint_of[static_cast<std::size_t>(dof)] = static_cast<int>(m_constraints.size());
-      m_constraints.push_back({dof, -1, nullptr, 0.0, 0.0});
+      m_constraints.push_back({dof, -1, -1, 0.0, 0.0});
     }
   }
 
@@ -655,8 +657,9 @@ class BasicTaylorHoodFluid {
       const Constraint& k = m_constraints[c];
       double v = 0.0;
       if (k.component >= 0) {
-        if (k.function != nullptr) {
-          v = (*k.function)(k.xi + m_offset.x(), k.eta + m_offset.y(), t, m_w)[k.component];
+        if (k.side >= 0) {
+          const VelocityFunction& f = m_bcs.on(static_cast<Side>(k.side)).velocity_function;
+          v = f(k.xi + m_offset.x(), k.eta + m_offset.y(), t, m_w)[k.component];
         } else {
           v = m_w[k.component];
         }
