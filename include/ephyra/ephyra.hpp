@@ -14,3 +14,5 @@
 #include "ephyra/coupling.hpp"
 #include "ephyra/analysis.hpp"
 #include "ephyra/io.hpp"
+#include "ephyra/swimmer.hpp"
+#include "ephyra/presets.hpp"
