@@ -4,23 +4,10 @@
 // fluid dof, for a rigid obstacle (prescribed points) and a coupled cantilever (Newton on
 // beam + lambda), with both couplers.
 // ctest-labels: unit;coupling
-#include <atomic>
+#include "allocation_counter.hpp"  // first: it configures Eigen
 
-namespace {
-std::atomic<long> g_eigen_violations{0};
-}
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x)                   \
-  do {                                    \
-    if (!static_cast<bool>(x)) ++g_eigen_violations; \
-  } while (false)
-
-#include <cstdlib>
 #include <iostream>
-#include <new>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "check.hpp"
 #include "ephyra/beam.hpp"
@@ -28,55 +15,7 @@ std::atomic<long> g_eigen_violations{0};
 #include "ephyra/fluid.hpp"
 #include "ephyra/time.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-// the nothrow and over-aligned forms too, so that every new/delete pair meets the same heap
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  const auto al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
-
-namespace {
-// allocations of both kinds during f()
-template <class F>
-long count_allocations(F&& f) {
-  const long a = g_allocations.load(), e = g_eigen_violations.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  f();
-  Eigen::internal::set_is_malloc_allowed(true);
-  return (g_allocations.load() - a) + (g_eigen_violations.load() - e);
-}
-}  // namespace
+using ephyra::test::count_allocations;
 
 using namespace ephyra;
 using fluid::BoundaryCondition;

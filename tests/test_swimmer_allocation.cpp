@@ -4,55 +4,14 @@
 // the steps that add no influence column (a column is computed, and stored, the first time a
 // fluid dof comes within reach of the beam: coupling/influence_cache.hpp).
 // ctest-labels: unit;swimmer
-#include <atomic>
+#include "allocation_counter.hpp"  // first: it configures Eigen
 
-namespace {
-std::atomic<long> g_eigen_violations{0};
-}
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x)                              \
-  do {                                               \
-    if (!static_cast<bool>(x)) ++g_eigen_violations; \
-  } while (false)
-
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <new>
-
-#include <Eigen/Core>
 
 #include "check.hpp"
 #include "ephyra/presets.hpp"
 #include "ephyra/swimmer.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-// the nothrow forms too (std::stable_sort's temporary buffer): every form must pair with the
-// std::free below, or AddressSanitizer reports an alloc-dealloc mismatch
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 int main() {
   using namespace ephyra;
@@ -71,11 +30,7 @@ int main() {
   long allocations = 0;
   int clean_steps = 0, steps_with_new_columns = 0;
   for (int n = 0; n < 40; ++n) {
-    const long a = g_allocations.load(), e = g_eigen_violations.load();
-    Eigen::internal::set_is_malloc_allowed(false);
-    s.integrate(1, history);
-    Eigen::internal::set_is_malloc_allowed(true);
-    const long used = (g_allocations.load() - a) + (g_eigen_violations.load() - e);
+    const long used = test::count_allocations([&] { s.integrate(1, history); });
     if (s.coupler().diagnostics().new_columns == 0) {
       allocations += used;
       ++clean_steps;
