@@ -3,6 +3,7 @@
 //   EPHYRA_CHECK_NEAR(a, b, tol)       |a - b| <= tol (norm of the difference for Eigen types)
 //   EPHYRA_CHECK_REL(a, b, tol)        |a - b| <= tol * |b| (norms for Eigen types)
 //   EPHYRA_CHECK_THROWS(expr, Type)    evaluating expr throws Type (or a type derived from it)
+//   ephyra::test::throws_with<Type>(f, text)  f() throws Type and its message contains text
 // and main() ends with `return ephyra::test::report();`. A failure prints
 // `file(line): expression` with the values; a static guard aborts the program
 // if main forgot to call report(), so a test cannot pass by not reporting.
@@ -87,6 +88,22 @@ inline int report() {
   c.reported = true;
   std::cout << (c.checks - c.failures) << " passed, " << c.failures << " failed\n";
   return (c.failures == 0 && c.checks > 0) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+/// \brief True when f() throws an `Exception` whose message contains `text` (a bad parameter
+/// must name itself); prints the message when the text is missing.
+template <class Exception, class F>
+bool throws_with(F&& f, const std::string& text) {
+  try {
+    f();
+  } catch (const Exception& e) {
+    const bool ok = std::string(e.what()).find(text) != std::string::npos;
+    if (!ok) std::cerr << "message lacks '" << text << "': " << e.what() << "\n";
+    return ok;
+  } catch (...) {
+    return false;
+  }
+  return false;
 }
 
 /// \brief Number of failed checks so far (for tests that stop early on a broken premise).

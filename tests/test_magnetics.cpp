@@ -28,18 +28,10 @@ Vector2 rotate(const Vector2& v, double alpha) {
 }
 
 // True when evaluating f throws InvalidParameter whose message contains `name`.
+// A bad parameter is rejected with InvalidParameter and its message names it.
 template <class F>
 bool rejects_naming(F&& f, const std::string& name) {
-  try {
-    f();
-  } catch (const InvalidParameter& e) {
-    const bool ok = std::string(e.what()).find(name) != std::string::npos;
-    if (!ok) std::cerr << "message lacks '" << name << "': " << e.what() << "\n";
-    return ok;
-  } catch (...) {
-    return false;
-  }
-  return false;
+  return ephyra::test::throws_with<ephyra::InvalidParameter>(f, name);
 }
 
 // ---------------------------------------------------------------------------------------------

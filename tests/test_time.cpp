@@ -364,18 +364,10 @@ void test_generalized_alpha_parameters_and_spectral_radius() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// A bad parameter is rejected with InvalidParameter and its message names it.
 template <class F>
 bool rejects_naming(F&& f, const std::string& name) {
-  try {
-    f();
-  } catch (const InvalidParameter& e) {
-    const bool ok = std::string(e.what()).find(name) != std::string::npos;
-    if (!ok) std::cerr << "message lacks '" << name << "': " << e.what() << "\n";
-    return ok;
-  } catch (...) {
-    return false;
-  }
-  return false;
+  return ephyra::test::throws_with<ephyra::InvalidParameter>(f, name);
 }
 
 void test_bad_parameters() {
