@@ -263,7 +263,7 @@ int run(long steps_requested, long cycles, long naive_steps) {
     ten_cycles = set_up + t_steps + t_observer + static_cast<double>(reference_steps - steps) * rest;
     std::cout << "10-cycle reference (" << reference_steps << " steps): PROJECTED " << ten_cycles
               << " s = set-up + this run + the remaining steps at " << rest * 1e3
-              << " ms (mean after the first step); assumes later steps touch no more new columns than these\n";
+              << " ms (mean after the first step), i.e. new influence columns keep coming at this run's rate (fewer once the cache covers the stroke)\n";
   }
   std::cout << "  target <= 120 s on one core: " << (ten_cycles <= 120.0 ? "MET" : "NOT MET") << "\n";
 
