@@ -1,0 +1,239 @@
+// The scallop theorem (Purcell, "Life at low Reynolds number", Am. J. Phys. 45, 3 (1977)), as the
+// swimmer issue asks for it: (a) a rigid plate of prescribed points towed along a reciprocal path
+// transmits no net impulse to an inertia-free Stokes fluid, and the residual shrinks with the
+// fluid's inertia; (b) a magnetic swimmer in Stokes flow driven by a time-symmetric field swims
+// less and less per cycle as the actuation becomes quasi-static (f_m -> 0).
+// ctest-labels: unit;swimmer
+// ctest-timeout: 300
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+#include <vector>
+
+#include "check.hpp"
+#include "ephyra/beam.hpp"
+#include "ephyra/coupling.hpp"
+#include "ephyra/fluid.hpp"
+#include "ephyra/magnetics.hpp"
+#include "ephyra/presets.hpp"
+#include "ephyra/swimmer.hpp"
+#include "ephyra/time.hpp"
+
+using namespace ephyra;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// ---- (a) the towed plate ------------------------------------------------------------------
+
+constexpr double box = 2e-3;            // square box [-1, 1] x [0, 2] mm, no-slip walls
+constexpr double plate_half = 0.25e-3;  // horizontal plate x in [-0.25, 0.25] mm at y = 1 mm
+constexpr int elements_per_mm = 12;
+
+// Velocity V(t) e_y of the plate over one period T; Y(t) its displacement, Y(0) = Y(T) = 0.
+// reciprocal: V = V0 sin(2 pi t / T), time-antisymmetric about T/2 (V(T - t) = -V(t)), so the
+//   path is retraced backwards at the same speeds.
+// asymmetric: forward in the first quarter (V = V0 sin(pi t / (T/4))), back over the other three
+//   quarters at a third of the speed: the same closed path, but not its time reverse.
+struct Tow {
+  double speed = 0;   // V0 (m/s)
+  double period = 0;  // T (s)
+  bool reciprocal = true;
+  [[nodiscard]] double velocity(double t) const {
+    if (reciprocal) return speed * std::sin(2 * pi * t / period);
+    const double a = 0.25 * period;
+    if (t <= a) return speed * std::sin(pi * t / a);
+    return -speed / 3.0 * std::sin(pi * (t - a) / (period - a));
+  }
+  [[nodiscard]] double displacement(double t) const {
+    if (reciprocal) return speed * period / (2 * pi) * (1 - std::cos(2 * pi * t / period));
+    const double a = 0.25 * period;
+    if (t <= a) return speed * a / pi * (1 - std::cos(pi * t / a));
+    const double b = period - a;
+    return 2 * speed * a / pi - speed / 3.0 * b / pi * (1 - std::cos(pi * (t - a) / b));
+  }
+};
+
+struct ImpulseResult {
+  double net = 0;      // integral of F_y over the period (N s / m), F = force on the fluid
+  double forward = 0;  // integral of |F_y| over the forward leg (V > 0): the half-cycle impulse
+  [[nodiscard]] double ratio() const { return std::abs(net) / forward; }
+};
+
+// One period of the tow in a fluid at rest; Newmark gamma = 1 (the library default), N steps.
+template <class Fluid>
+ImpulseResult tow_impulse(double density, double viscosity, const Tow& tow, int steps) {
+  const int n = static_cast<int>(std::lround(elements_per_mm * box * 1e3));
+  fluid::BoundaryConditions bc;
+  bc.bottom = bc.top = bc.left = bc.right = fluid::BoundaryCondition::no_slip();
+  fluid::TaylorHoodParameters fp;
+  fp.density = density;
+  fp.viscosity = viscosity;
+  Fluid f(fluid::RectilinearGrid::uniform(-0.5 * box, 0.5 * box, n, 0.0, box, n), bc, fp);
+  const double dt = tow.period / steps;
+  f.setup(time::Newmark{}, dt);
+  const double h = box / n;
+  const int n_points = static_cast<int>(std::lround(2 * plate_half / h * 2.0)) + 1;  // two per element
+  std::vector<Vector2> plate;
+  for (int i = 0; i < n_points; ++i) plate.emplace_back(-plate_half + 2 * plate_half * i / (n_points - 1), 0.5 * box);
+  coupling::ImmersedPointSet pts;
+  const auto g = pts.add_prescribed(plate, [tow](double t, const Vector2& ref) {
+    return coupling::PointMotion{ref + Vector2(0, tow.displacement(t)), Vector2(0, tow.velocity(t))};
+  });
+  coupling::LagrangeMultiplierCoupling coupler;
+  ImpulseResult r;
+  for (int s = 0; s < steps; ++s) {
+    const double t = s * dt;
+    coupler.step(f, pts, t, dt);
+    const double fy = coupler.force_on_fluid(pts, g).y();  // at t_{n+1} (implicit step)
+    r.net += fy * dt;
+    if (tow.velocity(t + dt) > 0) r.forward += std::abs(fy) * dt;
+  }
+  return r;
+}
+
+// Stokes flow (no convection) is linear: the force on the fluid is F(t) = integral K(t - s) V(s)
+// ds with a memory kernel K whose time scale is the viscous diffusion time tau = rho_f H^2 / mu.
+// Without inertia (tau -> 0) F = R(Y) V with a resistance R depending on the position only, and a
+// reciprocal path (Y(T - t) = Y(t), V(T - t) = -V(t)) gives a net impulse of exactly zero
+// (Purcell 1977: reciprocal motion achieves nothing at Re = 0); the implicit step sampled at
+// t_{n+1} = (n + 1) T / N keeps that symmetry (pairs n + 1 and N - n - 1). With inertia the net
+// impulse is the part of the memory not yet relaxed at the end of the period, O(tau / T) of the
+// half-cycle impulse. So the test does not pick a tolerance: it shows the ratio falling with
+// rho_f (100x smaller rho_f -> at least 10x smaller ratio; linear scaling would give 100x) and,
+// at the smallest rho_f (tau / T = 6e-5 here, tau with the box side H = 2 mm), below 1e-3. For contrast a time-asymmetric tow
+// (fast forward, slow back) in Navier-Stokes at finite Re (rho_f V0 L / mu = 5, tau / T = 80) transmits a net impulse that is a sizable fraction of the half-cycle one (> 1e-2).
+void towed_plate() {
+  const double mu = 0.1, T = 0.1;
+  const Tow slow{1e-3, T, true};  // amplitude V0 T / pi = 32 um: within half an element
+  std::vector<double> ratio;
+  for (double rho : {1500.0, 15.0, 0.15}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ImpulseResult r = tow_impulse<fluid::StokesFluid>(rho, mu, slow, 40);
+    const double tau = rho * box * box / mu;
+    std::cout << std::setprecision(4) << "Stokes, reciprocal tow, rho_f = " << rho << " kg/m^3 (tau/T = " << tau / T
+              << "): net impulse " << r.net << " N s/m, forward half " << r.forward << " N s/m, ratio " << r.ratio()
+              << " (" << seconds_since(t0) << " s)\n";
+    EPHYRA_CHECK(r.forward > 0);
+    ratio.push_back(r.ratio());
+  }
+  EPHYRA_CHECK(ratio[1] < 0.1 * ratio[0]);
+  EPHYRA_CHECK(ratio[2] < 0.1 * ratio[1] || ratio[2] < 1e-8);  // down to the solver's precision
+  EPHYRA_CHECK(ratio[2] < 1e-3);
+
+  // The asymmetric tow in an inertia-free Stokes fluid: F = R(Y) V still integrates to the
+  // closed-path integral of R(Y) dY = 0 (a rigid body on a 1D path), so only the quadrature error
+  // of the implicit step (right-end sampling; V has kinks at T/4 and T) remains, O(dt^2) or at
+  // worst O(dt): it must fall when dt halves.
+  std::vector<double> asym;
+  for (int steps : {40, 80}) {
+    const ImpulseResult r = tow_impulse<fluid::StokesFluid>(0.15, mu, Tow{1e-3, T, false}, steps);
+    std::cout << "Stokes, asymmetric tow, rho_f = 0.15 kg/m^3, " << steps << " steps: ratio " << r.ratio() << "\n";
+    asym.push_back(r.ratio());
+  }
+  EPHYRA_CHECK(asym[1] < 0.6 * asym[0]);
+  EPHYRA_CHECK(asym[1] < 1e-2);
+
+  // contrast: fast forward, slow back, water-like viscosity, Navier-Stokes
+  const Tow fast{0.01, 0.05, false};  // forward excursion 2 V0 (T/4) / pi = 80 um
+  const auto t0 = std::chrono::steady_clock::now();
+  const ImpulseResult ns = tow_impulse<fluid::TaylorHoodFluid>(1000.0, 1e-3, fast, 40);
+  std::cout << "Navier-Stokes, asymmetric tow, Re = rho V0 2a / mu = " << 1000.0 * 0.01 * 2 * plate_half / 1e-3
+            << ": net impulse " << ns.net << " N s/m, forward half " << ns.forward << " N s/m, ratio " << ns.ratio()
+            << " (" << seconds_since(t0) << " s)\n";
+  EPHYRA_CHECK(ns.ratio() > 1e-2);
+  EPHYRA_CHECK(ns.ratio() > 100 * ratio[2]);
+}
+
+// ---- (b) the magnetic swimmer at decreasing frequency --------------------------------------
+
+using StokesSwimmer = Swimmer<beam::CorotationalBeam, fluid::StokesFluid, coupling::LagrangeMultiplierCoupling,
+                              time::Newmark, magnetics::SinusoidalField, magnetics::TrigonometricMagnetization>;
+
+// Net body displacement over one cycle of B(t) = B_a sin(2 pi f t) e_y (zero offset), from rest,
+// for the coarse swimmer of test_swimmer.cpp in a Stokes fluid; beam density = fluid density = 1500
+// kg/m^3 (Re = rho_f L^2 f / mu = 0.24 at 4 Hz, falling like f), 40 steps per cycle.
+double cycle_displacement(double frequency, double& excursion, int steps = 40) {
+  presets::JellyfishbotParameters p;
+  p.beam_elements = 40;
+  p.fluid_fine_size = 0.1e-3;
+  p.fluid_coarse_size = 0.4e-3;
+  p.fluid_growth = 1.3;
+  p.refine_below = 0.7e-3;
+  p.refine_above = 0.9e-3;
+  p.refine_beyond_tip = 0.2e-3;
+  p.density = 1500.0;
+  p.fluid_density = 1500.0;
+  p.coupling.tolerance = 1e-11;
+  p.coupling.stagnation_tolerance = 1e-10;
+  SwimmerOptions o;
+  o.lappet_length = 0.5 * p.swimmer_length;
+  o.elements_per_lappet = p.beam_elements / 2;
+  o.section = p.section();
+  o.time_step = 1.0 / (frequency * steps);
+  fluid::TaylorHoodParameters fp;
+  fp.density = p.fluid_density;
+  fp.viscosity = p.fluid_viscosity;
+  magnetics::SinusoidalFieldParameters fieldp;
+  fieldp.amplitude = 5e-3;
+  fieldp.frequency = frequency;
+  StokesSwimmer s(o,
+                  [&] {
+                    return fluid::StokesFluid(presets::jellyfishbot_grid(p, DomainMode::half),
+                                              presets::jellyfishbot_boundaries(p, DomainMode::half), fp);
+                  },
+                  coupling::LagrangeMultiplierCoupling(p.coupling), time::Newmark{},
+                  magnetics::SinusoidalField(fieldp), magnetics::TrigonometricMagnetization(p.magnetization));
+  const Vector2 body0 = s.body_position();
+  excursion = 0;
+  s.integrate(static_cast<std::size_t>(steps), [&](const StokesSwimmer& sw, double) {
+    excursion = std::max(excursion, (sw.tip_in_body_frame() - Vector2(o.lappet_length, 0)).norm());
+  });
+  return (s.body_position() - body0).y();
+}
+
+// Quasi-static limit: when the period is long against the elastic relaxation time of the lappets
+// in the fluid, the shape is a function of B(t) alone; B runs 0 -> B_a -> 0 -> -B_a -> 0 and back
+// along the same values, so the sequence of shapes is reciprocal and (Purcell 1977) the body
+// returns to its start. At finite f the shape lags the field by O(f tau_el), which opens the loop
+// in shape space, so |d| per cycle must fall as f falls, like a positive power of f. Asserted:
+// strict monotone decrease over f = 4, 2, 1 Hz and |d(1)| / |d(4)| < 0.5 (any power >= 1/2);
+// the exponent is printed. The frequencies are below the regime where the coarse swimmer is
+// not yet quasi-static: with these large excursions (0.65 mm on a 1 mm lappet) |d| per cycle
+// is still flat between 20 and 10 Hz (2.2e-4 m, Re = 1.2 and the lag of order one), and falls
+// only from about 5 Hz down (measured while writing this test; 40 steps per cycle are
+// converged in dt to 1 %: 20/40/80/160 steps at 5 Hz gave 1.63/1.57/1.55/1.55e-4 m). The lappets must actually bend (excursion > 5 % of L/2), else a small
+// |d| would prove nothing.
+void quasi_static_swimmer() {
+  std::vector<double> d, f{4.0, 2.0, 1.0};
+  for (double fm : f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    double excursion = 0;
+    d.push_back(cycle_displacement(fm, excursion));
+    std::cout << std::setprecision(5) << "Stokes swimmer, sinusoidal field f_m = " << fm
+              << " Hz: net displacement per cycle " << d.back() << " m, max tip excursion " << excursion << " m ("
+              << seconds_since(t0) << " s)\n";
+    EPHYRA_CHECK(excursion > 0.05 * 1e-3);
+  }
+  const double e1 = std::log(std::abs(d[0] / d[1])) / std::log(2.0), e2 = std::log(std::abs(d[1] / d[2])) / std::log(2.0);
+  std::cout << "  |d| ~ f^p: p = " << e1 << " (4 -> 2 Hz), " << e2 << " (2 -> 1 Hz)\n";
+  EPHYRA_CHECK(std::abs(d[1]) < std::abs(d[0]));
+  EPHYRA_CHECK(std::abs(d[2]) < std::abs(d[1]));
+  EPHYRA_CHECK(std::abs(d[2]) < 0.5 * std::abs(d[0]));
+}
+
+}  // namespace
+
+int main() {
+  std::cout << std::unitbuf;
+  towed_plate();
+  quasi_static_swimmer();
+  return ephyra::test::report();
+}
