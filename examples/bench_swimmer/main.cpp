@@ -299,9 +299,9 @@ int run(long steps_requested, long cycles, long naive_steps) {
 
 void print_help() {
   std::cout << "bench_swimmer: cost of the reference jellyfishbot (100 beam elements, dt = 0.1 ms, half domain)\n"
-               "  --steps N        coupled steps to time (default 300; the rest of 10 cycles is projected)\n"
-               "  --cycles C       time C whole cycles instead (--cycles 10: the full reference, measured)\n"
-               "  --naive-steps M  steps of the naive monolithic refactorisation to time (default 20; 0: skip)\n"
+               "  --steps N        coupled steps to time instead of whole cycles (the rest of 10 cycles is projected)\n"
+               "  --cycles C       time C whole cycles (default 1 = 2000 steps; --cycles 10: the full reference, measured)\n"
+               "  --naive-steps M  steps of the naive monolithic refactorisation to time (default 10; 0: skip)\n"
                "  --validate       coarse smoke run: solve counts, constraint residual, naive == Schur\n"
                "  --help           this text\n";
 }
@@ -318,7 +318,7 @@ long parse(const char* name, const char* value) {
 
 int main(int argc, char** argv) {
   try {
-    long steps = 300, cycles = 0, naive = 20;
+    long steps = 0, cycles = 1, naive = 10;
     for (int i = 1; i < argc; ++i) {
       if (!std::strcmp(argv[i], "--help")) {
         print_help();
@@ -327,8 +327,10 @@ int main(int argc, char** argv) {
       if (!std::strcmp(argv[i], "--validate")) return validate();
       if (!std::strcmp(argv[i], "--steps")) {
         steps = parse("--steps", i + 1 < argc ? argv[++i] : nullptr);
+        cycles = 0;
       } else if (!std::strcmp(argv[i], "--cycles")) {
         cycles = parse("--cycles", i + 1 < argc ? argv[++i] : nullptr);
+        steps = 0;
       } else if (!std::strcmp(argv[i], "--naive-steps")) {
         naive = parse("--naive-steps", i + 1 < argc ? argv[++i] : nullptr);
       } else {
@@ -337,7 +339,7 @@ int main(int argc, char** argv) {
         return EXIT_FAILURE;
       }
     }
-    if (steps < 1 && cycles < 1) throw InvalidParameter("bench_swimmer --steps = 0: must be >= 1");
+    if (steps < 1 && cycles < 1) throw InvalidParameter("bench_swimmer --steps / --cycles = 0: must be >= 1");
     return run(steps, cycles, naive);
   } catch (const std::exception& e) {
     std::cerr << "bench_swimmer: " << e.what() << "\n";
