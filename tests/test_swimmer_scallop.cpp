@@ -108,8 +108,10 @@ ImpulseResult tow_impulse(double density, double viscosity, const Tow& tow, int 
 // impulse is the part of the memory not yet relaxed at the end of the period, O(tau / T) of the
 // half-cycle impulse. So the test does not pick a tolerance: it shows the ratio falling with
 // rho_f (100x smaller rho_f -> at least 10x smaller ratio; linear scaling would give 100x) and,
-// at the smallest rho_f (tau / T = 6e-5 here, tau with the box side H = 2 mm), below 1e-3. For contrast a time-asymmetric tow
-// (fast forward, slow back) in Navier-Stokes at finite Re (rho_f V0 L / mu = 5, tau / T = 80) transmits a net impulse that is a sizable fraction of the half-cycle one (> 1e-2).
+// at the smallest rho_f (tau / T = 6e-5 here, tau with the box side H = 2 mm), below 1e-3.
+// For contrast a time-asymmetric tow (fast forward, slow back) in Navier-Stokes at finite Re
+// (rho_f V0 L / mu = 5, tau / T = 80) transmits a net impulse that is a sizable fraction of the
+// half-cycle one (> 1e-2).
 void towed_plate() {
   const double mu = 0.1, T = 0.1;
   const Tow slow{1e-3, T, true};  // amplitude V0 T / pi = 32 um: within half an element
@@ -205,12 +207,16 @@ double cycle_displacement(double frequency, double& excursion, int steps = 40) {
 // returns to its start. At finite f the shape lags the field by O(f tau_el), which opens the loop
 // in shape space, so |d| per cycle must fall as f falls, like a positive power of f. Asserted:
 // strict monotone decrease over f = 4, 2, 1 Hz and |d(1)| / |d(4)| < 0.5 (any power >= 1/2);
-// the exponent is printed. The frequencies are below the regime where the coarse swimmer is
-// not yet quasi-static: with these large excursions (0.65 mm on a 1 mm lappet) |d| per cycle
-// is still flat between 20 and 10 Hz (2.2e-4 m, Re = 1.2 and the lag of order one), and falls
-// only from about 5 Hz down (measured while writing this test; 40 steps per cycle are
-// converged in dt to 1 %: 20/40/80/160 steps at 5 Hz gave 1.63/1.57/1.55/1.55e-4 m). The lappets must actually bend (excursion > 5 % of L/2), else a small
-// |d| would prove nothing.
+// the exponent is printed. Note: the field has one fixed direction, so its amplitude b(t) is the
+// only control and quasi-static shapes form a one-parameter family: ANY periodic b(t), also the
+// time-asymmetric JellyfishStroke, retraces its shape path in that limit, so an asymmetric
+// waveform is no counter-example at f -> 0 (only the lag and inertia break reciprocity).
+// The frequencies are chosen below the range where the coarse swimmer is not yet quasi-static:
+// with these large excursions (0.65 mm on a 1 mm lappet) |d| per cycle is still flat between 20
+// and 10 Hz (2.2e-4 m; Re = 1.2 and a lag of order one) and falls only from about 5 Hz down
+// (measured while writing this test; 40 steps per cycle are converged in dt to about 1 %:
+// 20/40/80/160 steps at 5 Hz gave 1.63/1.57/1.55/1.55e-4 m). The lappets must actually bend
+// (excursion > 5 % of L/2), else a small |d| would prove nothing.
 void quasi_static_swimmer() {
   std::vector<double> d, f{4.0, 2.0, 1.0};
   for (double fm : f) {
@@ -222,7 +228,8 @@ void quasi_static_swimmer() {
               << seconds_since(t0) << " s)\n";
     EPHYRA_CHECK(excursion > 0.05 * 1e-3);
   }
-  const double e1 = std::log(std::abs(d[0] / d[1])) / std::log(2.0), e2 = std::log(std::abs(d[1] / d[2])) / std::log(2.0);
+  const double e1 = std::log(std::abs(d[0] / d[1])) / std::log(2.0);
+  const double e2 = std::log(std::abs(d[1] / d[2])) / std::log(2.0);
   std::cout << "  |d| ~ f^p: p = " << e1 << " (4 -> 2 Hz), " << e2 << " (2 -> 1 Hz)\n";
   EPHYRA_CHECK(std::abs(d[1]) < std::abs(d[0]));
   EPHYRA_CHECK(std::abs(d[2]) < std::abs(d[1]));
