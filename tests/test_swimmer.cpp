@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "coarse_swimmer.hpp"
 #include "ephyra/analysis.hpp"
 #include "ephyra/beam.hpp"
 #include "ephyra/coupling.hpp"
@@ -34,14 +35,7 @@ namespace {
 /// Coarse version of the reference jellyfishbot: 20 elements per lappet (0.05 mm), fluid
 /// elements of 0.1 mm at the swimmer, so every node is collocated (two points per element).
 presets::JellyfishbotParameters coarse() {
-  presets::JellyfishbotParameters p;
-  p.beam_elements = 40;
-  p.fluid_fine_size = 0.1e-3;
-  p.fluid_coarse_size = 0.4e-3;
-  p.fluid_growth = 1.3;
-  p.refine_below = 0.7e-3;
-  p.refine_above = 0.9e-3;
-  p.refine_beyond_tip = 0.2e-3;
+  presets::JellyfishbotParameters p = test::coarse_jellyfishbot();
   // tight and stagnation-free Newton, so both modes converge to the same precision
   p.coupling.tolerance = 1e-11;
   p.coupling.stagnation_tolerance = 1e-10;

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "check.hpp"
+#include "coarse_swimmer.hpp"
 #include "ephyra/beam.hpp"
 #include "ephyra/coupling.hpp"
 #include "ephyra/fluid.hpp"
@@ -24,14 +25,7 @@ namespace {
 /// The coarse jellyfishbot of test_swimmer.cpp: 20 elements per lappet, 0.1 mm fluid elements
 /// at the swimmer, f_m = 20 Hz, dt = 0.25 ms.
 presets::JellyfishbotParameters coarse() {
-  presets::JellyfishbotParameters p;
-  p.beam_elements = 40;
-  p.fluid_fine_size = 0.1e-3;
-  p.fluid_coarse_size = 0.4e-3;
-  p.fluid_growth = 1.3;
-  p.refine_below = 0.7e-3;
-  p.refine_above = 0.9e-3;
-  p.refine_beyond_tip = 0.2e-3;
+  presets::JellyfishbotParameters p = test::coarse_jellyfishbot();
   p.actuation_frequency = 20.0;
   p.time_step = 2.5e-4;
   p.coupling.tolerance = 1e-11;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "coarse_swimmer.hpp"
 #include "ephyra/beam.hpp"
 #include "ephyra/coupling.hpp"
 #include "ephyra/fluid.hpp"
@@ -163,14 +164,7 @@ using StokesSwimmer = Swimmer<beam::CorotationalBeam, fluid::StokesFluid, coupli
 // for the coarse swimmer of test_swimmer.cpp in a Stokes fluid; beam density = fluid density = 1500
 // kg/m^3 (Re = rho_f L^2 f / mu = 0.24 at 4 Hz, falling like f), 40 steps per cycle.
 double cycle_displacement(double frequency, double& excursion, int steps = 40) {
-  presets::JellyfishbotParameters p;
-  p.beam_elements = 40;
-  p.fluid_fine_size = 0.1e-3;
-  p.fluid_coarse_size = 0.4e-3;
-  p.fluid_growth = 1.3;
-  p.refine_below = 0.7e-3;
-  p.refine_above = 0.9e-3;
-  p.refine_beyond_tip = 0.2e-3;
+  presets::JellyfishbotParameters p = test::coarse_jellyfishbot();
   p.density = 1500.0;
   p.fluid_density = 1500.0;
   p.coupling.tolerance = 1e-11;
