@@ -24,6 +24,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "check.hpp"
 #include "ephyra/concepts/fluid.hpp"
@@ -230,12 +231,19 @@ void influence_matrix() {
   EPHYRA_CHECK_NEAR(f.interpolate_velocity(q), interp(x1), 1e-15);
 }
 
-// Every solver reaches round-off on the step operator; the time step allocates nothing.
+// Every solver, the LDL^T ones with the supernodal and with Eigen's simplicial back-solve,
+// reaches round-off on the step operator; the time step allocates nothing.
 void solvers_and_allocation() {
-  for (auto solver : {fluid::FluidLinearSolver::ldlt_amd, fluid::FluidLinearSolver::ldlt_nested_dissection,
-                      fluid::FluidLinearSolver::sparse_lu}) {
+  using S = fluid::FluidLinearSolver;
+  const std::pair<S, bool> variants[] = {{S::ldlt_amd, true},
+                                         {S::ldlt_amd, false},
+                                         {S::ldlt_nested_dissection, true},
+                                         {S::ldlt_nested_dissection, false},
+                                         {S::sparse_lu, false}};
+  for (const auto& [solver, supernodal] : variants) {
     fluid::TaylorHoodParameters par;
     par.solver = solver;
+    par.supernodal_solve = supernodal;
     if (solver == fluid::FluidLinearSolver::sparse_lu) par.regularisation = 0.0;
     fluid::TaylorHoodFluid f(graded_grid(), channel(), par);
     f.set_body_force([](double x, double y, double) { return Vector2(100.0 * std::sin(3 * x) * y, -50.0 * x); });
@@ -245,8 +253,8 @@ void solvers_and_allocation() {
     Vector& b = f.begin_step(f.time());
     f.solve(b, x);
     const double r = f.relative_residual(b, x);
-    std::cout << fluid::solver_name(solver) << ": relative residual " << r << ", factor nonzeros " << f.factor_nonzeros()
-              << "\n";
+    std::cout << fluid::solver_name(solver) << (supernodal ? " (supernodal solve)" : "") << ": relative residual " << r
+              << ", factor nonzeros " << f.factor_nonzeros() << "\n";
     EPHYRA_CHECK(r < 1e-12);
     f.complete_step(x);
     if (solver != fluid::FluidLinearSolver::sparse_lu) {

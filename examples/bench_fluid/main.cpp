@@ -3,7 +3,8 @@
 // The fluid of Pramanik et al. (2023) in its half-domain form (symmetry on x = 0, no-slip
 // side wall and bottom, traction-free top; mu = 0.1 Pa s, rho_f = 1500 kg/m^3, dt = 0.1 ms,
 // the paper's Newmark gamma = 1) on a 2.5 x 4 mm grid refined toward the box the lappet
-// sweeps. For grids of about 9 k, 36 k and 140 k unknowns and each direct solver it prints
+// sweeps. For grids of about 9 k, 36 k and 140 k unknowns and each direct solver (the LDL^T
+// ones with the supernodal and with Eigen's simplicial back-solve) it prints
 // assembly, factorisation and back-solve time, factor memory, the relative residual of a
 // solve against the exact (unregularised) operator, and the cost of one full time step
 // (right-hand side with explicit convection + back-solve + history update).
@@ -93,12 +94,12 @@ Row run(int cells, fluid::TaylorHoodParameters par, int repeats, const Integrato
 }
 
 void print_header() {
-  std::printf("%-8s %-26s %9s %9s %10s %9s %9s %10s %9s %9s\n", "unknowns", "solver", "assemb(s)", "factor(s)",
+  std::printf("%-8s %-30s %9s %9s %10s %9s %9s %10s %9s %9s\n", "unknowns", "solver", "assemb(s)", "factor(s)",
               "cold(s)", "solve(ms)", "step(ms)", "step/solve", "factorMB", "residual");
 }
 
 void print(const Row& r, const std::string& name) {
-  std::printf("%-8lld %-26s %9.3f %9.3f %10.3f %9.2f %9.2f %10.2f %9.1f %9.1e\n", static_cast<long long>(r.dofs),
+  std::printf("%-8lld %-30s %9.3f %9.3f %10.3f %9.2f %9.2f %10.2f %9.1f %9.1e\n", static_cast<long long>(r.dofs),
               name.c_str(), r.assembly, r.factorisation, r.cold, 1e3 * r.solve, 1e3 * r.step, r.step / r.solve,
               r.megabytes, r.residual);
 }
@@ -146,6 +147,11 @@ int main(int argc, char** argv) {
       par.solver = solver;
       if (solver == fluid::FluidLinearSolver::sparse_lu) par.regularisation = 0.0;
       print(run(g.cells, par, repeats), std::string(fluid::solver_name(solver)));
+      if (solver != fluid::FluidLinearSolver::sparse_lu) {
+        // the same factor, back-solved column by column by Eigen instead of by supernodes
+        par.supernodal_solve = false;
+        print(run(g.cells, par, repeats), std::string(fluid::solver_name(solver)) + " simplicial");
+      }
     }
     if (g.tag == 36) {
       // generalized-alpha adds the (1 - w_f) K u_n history term (one sparse product)

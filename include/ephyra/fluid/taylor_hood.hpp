@@ -67,6 +67,7 @@
 #include "ephyra/concepts/integrator.hpp"
 #include "ephyra/errors.hpp"
 #include "ephyra/fluid/boundary.hpp"
+#include "ephyra/fluid/detail/supernodal_solve.hpp"
 #include "ephyra/fluid/element.hpp"
 #include "ephyra/fluid/grid.hpp"
 #include "ephyra/fluid/ordering.hpp"
@@ -82,13 +83,15 @@ enum class ConvectionMode { navier_stokes, stokes };
 /// \brief Sparse direct solver of the saddle-point operator.
 ///
 /// - `ldlt_amd`: SimplicialLDLT, AMD ordering, on the quasi-definite regularisation
-///   (pressure scaled, -eps on the pressure diagonal, pressure pivots deferred). The
-///   default, on the evidence of bench_fluid (36 k unknowns, processor time on the shared
-///   2-core machine): factor 0.22 s, back-solve 6.5 ms, 36 MB, residual 6e-14.
+///   (pressure scaled, -eps on the pressure diagonal, pressure pivots deferred), its factor
+///   copied into supernodal blocks for the back-solves (detail::SupernodalLdlt; see
+///   TaylorHoodParameters::supernodal_solve). The default, on the evidence of bench_fluid
+///   (36 k unknowns, processor time on the shared 2-core machine): factor 0.25 s, back-solve
+///   3.3 ms (6.1 ms with Eigen's simplicial solve of the same factor), 30 MB, residual 5e-14.
 /// - `ldlt_nested_dissection`: the same LDL^T with a geometric nested-dissection
 ///   ordering of the tensor grid (detail::nested_dissection_ordering): factorises as
-///   fast (0.21 s) but its factor is 24 % larger and the back-solve, which dominates a
-///   run, 35 % slower (8.9 ms).
+///   fast but its factor is 24 % larger and the back-solve, which dominates a run, about
+///   65 % slower (5.5 ms).
 /// - `sparse_lu`: SparseLU (COLAMD) on the exact (unregularised) operator: 2.8 s,
 ///   25 ms, 334 MB, residual 7e-13.
 enum class FluidLinearSolver { ldlt_amd, ldlt_nested_dissection, sparse_lu };
@@ -120,6 +123,9 @@ struct TaylorHoodParameters {
   /// Scale the pressure unknowns so the divergence block matches the velocity block
   /// (max |s D_ij| = max A_ii); off only to measure what it buys.
   bool scale_pressure = true;
+  /// Copy the LDL^T factor into supernodal blocks (detail::SupernodalLdlt) for the
+  /// back-solves; off only to measure what it buys (Eigen's simplicial solve is used then).
+  bool supernodal_solve = true;
 
   void validate() const {
     require_positive("fluid.density", density, "kg/m^3");
@@ -528,6 +534,7 @@ class BasicTaylorHoodFluid {
   [[nodiscard]] index_type factor_nonzeros() const { return m_factor_nonzeros; }
   /// \brief Memory of the factor's values and indices (bytes, approximate).
   [[nodiscard]] std::size_t factor_bytes() const {
+    if (m_factor.supernodal) return m_factor.supernodal->bytes();
     return static_cast<std::size_t>(m_factor_nonzeros) * (sizeof(double) + sizeof(int)) +
            static_cast<std::size_t>(m_n) * (2 * sizeof(int) + sizeof(double));
   }
@@ -808,6 +815,11 @@ class BasicTaylorHoodFluid {
         m_factor.ldlt->compute(permuted);
         ok = m_factor.ldlt->info() == Eigen::Success;
         m_factor_nonzeros = ok ? m_factor.ldlt->matrixL().nestedExpression().nonZeros() : 0;
+        if (ok && m_par.supernodal_solve) {
+          m_factor.supernodal = std::make_unique<detail::SupernodalLdlt>();
+          m_factor.supernodal->build(m_factor.ldlt->matrixL().nestedExpression(), m_factor.ldlt->vectorD());
+          m_factor.ldlt.reset();  // the blocks hold everything a solve needs
+        }
         break;
       }
       case FluidLinearSolver::sparse_lu:
@@ -827,7 +839,10 @@ class BasicTaylorHoodFluid {
       case FluidLinearSolver::ldlt_amd:
       case FluidLinearSolver::ldlt_nested_dissection:
         m_perm_work.noalias() = m_perm * rhs;
-        m_perm_work = m_factor.ldlt->solve(m_perm_work);
+        if (m_factor.supernodal)
+          m_factor.supernodal->solve_in_place(m_perm_work);
+        else
+          m_perm_work = m_factor.ldlt->solve(m_perm_work);
         x.noalias() = m_perm.inverse() * m_perm_work;
         break;
       case FluidLinearSolver::sparse_lu: x = m_factor.lu->solve(rhs); break;
@@ -1029,17 +1044,19 @@ class BasicTaylorHoodFluid {
   struct Factor {
     std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>> ldlt;
     std::unique_ptr<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>> lu;
+    std::unique_ptr<detail::SupernodalLdlt> supernodal;
     Factor() = default;
     Factor(const Factor&) {}
     Factor& operator=(const Factor&) {
       ldlt.reset();
       lu.reset();
+      supernodal.reset();
       return *this;
     }
     Factor(Factor&&) noexcept = default;
     Factor& operator=(Factor&&) noexcept = default;
     ~Factor() = default;
-    [[nodiscard]] bool empty() const { return !ldlt && !lu; }
+    [[nodiscard]] bool empty() const { return !ldlt && !lu && !supernodal; }
   };
   Factor m_factor;
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> m_perm;
