@@ -2,7 +2,8 @@
 // swimmer issue asks for it: (a) a rigid plate of prescribed points towed along a reciprocal path
 // transmits no net impulse to an inertia-free Stokes fluid, and the residual shrinks with the
 // fluid's inertia; (b) a magnetic swimmer in Stokes flow driven by a time-symmetric field swims
-// less and less per cycle as the actuation becomes quasi-static (f_m -> 0).
+// less and less per cycle as the actuation becomes quasi-static (f_m -> 0), while the paper's
+// stroke, whose contraction is a near-step, keeps swimming over the same range.
 // ctest-labels: unit;swimmer
 // ctest-timeout: 300
 #include <chrono>
@@ -157,72 +158,100 @@ void towed_plate() {
 
 // ---- (b) the magnetic swimmer at decreasing frequency --------------------------------------
 
+template <class Field>
 using StokesSwimmer = Swimmer<beam::CorotationalBeam, fluid::StokesFluid, coupling::LagrangeMultiplierCoupling,
-                              time::Newmark, magnetics::SinusoidalField, magnetics::TrigonometricMagnetization>;
+                              time::Newmark, Field, magnetics::TrigonometricMagnetization>;
 
-// Net body displacement over one cycle of B(t) = B_a sin(2 pi f t) e_y (zero offset), from rest,
-// for the coarse swimmer of test_swimmer.cpp in a Stokes fluid; beam density = fluid density = 1500
-// kg/m^3 (Re = rho_f L^2 f / mu = 0.24 at 4 Hz, falling like f), 40 steps per cycle.
-double cycle_displacement(double frequency, double& excursion, int steps = 40) {
+// Net body displacement over the second cycle (the first, from rest, carries the start-up
+// transient; the third repeats the second to 4 digits) for the coarse swimmer of
+// test_swimmer.cpp in a Stokes fluid; beam density = fluid density = 1500 kg/m^3 (Re = rho_f
+// L^2 f / mu = 0.24 at 4 Hz, falling like f). The time step is fixed, dt = 1 ms, so that the
+// stroke's sharp fall is resolved alike at every f (7 steps at 4 Hz). `excursion` returns the
+// largest tip displacement from the straight lappet.
+template <class Field>
+double steady_cycle_displacement(const Field& field, double frequency, double& excursion) {
   presets::JellyfishbotParameters p = test::coarse_jellyfishbot();
   p.density = 1500.0;
   p.fluid_density = 1500.0;
   p.coupling.tolerance = 1e-11;
   p.coupling.stagnation_tolerance = 1e-10;
-  p.time_step = 1.0 / (frequency * steps);
+  const auto steps = static_cast<std::size_t>(std::lround(1.0 / (frequency * 1e-3)));
+  p.time_step = 1.0 / (frequency * static_cast<double>(steps));
   const SwimmerOptions o = p.swimmer_options();
   const fluid::TaylorHoodParameters fp = p.fluid_parameters();
-  magnetics::SinusoidalFieldParameters fieldp;
-  fieldp.amplitude = 5e-3;
-  fieldp.frequency = frequency;
-  StokesSwimmer s(o,
-                  [&] {
-                    return fluid::StokesFluid(presets::jellyfishbot_grid(p, DomainMode::half),
-                                              presets::jellyfishbot_boundaries(p, DomainMode::half), fp);
-                  },
-                  coupling::LagrangeMultiplierCoupling(p.coupling), time::Newmark{},
-                  magnetics::SinusoidalField(fieldp), magnetics::TrigonometricMagnetization(p.magnetization));
-  const Vector2 body0 = s.body_position();
+  using S = StokesSwimmer<Field>;
+  S s(o,
+      [&] {
+        return fluid::StokesFluid(presets::jellyfishbot_grid(p, DomainMode::half),
+                                  presets::jellyfishbot_boundaries(p, DomainMode::half), fp);
+      },
+      coupling::LagrangeMultiplierCoupling(p.coupling), time::Newmark{}, field,
+      magnetics::TrigonometricMagnetization(p.magnetization));
   excursion = 0;
-  s.integrate(static_cast<std::size_t>(steps), [&](const StokesSwimmer& sw, double) {
+  auto track = [&](const S& sw, double) {
     excursion = std::max(excursion, (sw.tip_in_body_frame() - Vector2(o.lappet_length, 0)).norm());
-  });
-  return (s.body_position() - body0).y();
+  };
+  s.integrate(steps, track);
+  const Vector2 body1 = s.body_position();
+  s.integrate(steps, track);
+  return (s.body_position() - body1).y();
 }
 
 // Quasi-static limit: when the period is long against the elastic relaxation time of the lappets
-// in the fluid, the shape is a function of B(t) alone; B runs 0 -> B_a -> 0 -> -B_a -> 0 and back
-// along the same values, so the sequence of shapes is reciprocal and (Purcell 1977) the body
-// returns to its start. At finite f the shape lags the field by O(f tau_el), which opens the loop
-// in shape space, so |d| per cycle must fall as f falls, like a positive power of f. Asserted:
-// strict monotone decrease over f = 4, 2, 1 Hz and |d(1)| / |d(4)| < 0.5 (any power >= 1/2);
-// the exponent is printed. Note: the field has one fixed direction, so its amplitude b(t) is the
-// only control and quasi-static shapes form a one-parameter family: ANY periodic b(t), also the
-// time-asymmetric JellyfishStroke, retraces its shape path in that limit, so an asymmetric
-// waveform is no counter-example at f -> 0 (only the lag and inertia break reciprocity).
-// The frequencies are chosen below the range where the coarse swimmer is not yet quasi-static:
-// with these large excursions (0.65 mm on a 1 mm lappet) |d| per cycle is still flat between 20
-// and 10 Hz (2.2e-4 m; Re = 1.2 and a lag of order one) and falls only from about 5 Hz down
-// (measured while writing this test; 40 steps per cycle are converged in dt to about 1 %:
-// 20/40/80/160 steps at 5 Hz gave 1.63/1.57/1.55/1.55e-4 m). The lappets must actually bend
-// (excursion > 5 % of L/2), else a small |d| would prove nothing.
+// in the fluid, the shape is a function of B(t) alone. The symmetric drive B(t) = B_a sin(2 pi f t)
+// (B(T/2 - t) = B(t)) runs 0 -> B_a -> 0 -> -B_a -> 0 and back along the same values, so the
+// sequence of shapes is reciprocal and (Purcell 1977) the body returns to its start. At finite f
+// the shape lags the field by O(f tau_el), which opens the loop in shape space, so |d| per cycle
+// must fall like a positive power of f: asserted strictly monotone over f = 4, 2, 1, 0.5 Hz and
+// |d(0.5)| / |d(4)| < 1/4 (a power above 2/3; the lag argument predicts 1, and it is printed).
+//
+// The paper's stroke (JellyfishStroke with the preset's calibrated shape, scaled by k = 0.3 to a
+// 6 mT range so that this light swimmer's lappets do not fold through the axis) is the contrast:
+// its fall is a near-step, 90 % of the drop within 2.7 % of the period (sharpness q = 40), 7 ms
+// at 4 Hz and still only 54 ms at 0.5 Hz, not slow against the lappets' relaxation, so the
+// contraction does not become quasi-static and the stroke keeps swimming while the sine's
+// displacement vanishes.
+// Asserted: over the same eightfold fall of f the stroke keeps more than twice the fraction of
+// its displacement that the sine keeps. (With a field of one fixed direction the quasi-static
+// shapes still form a one-parameter family, so the stroke too must retrace its shapes once
+// 0.027 T is long against the relaxation time; that limit lies far below these frequencies.)
+// Measured while writing the test, steady cycles at dt = 1 ms and 0.5 ms: sine |d| =
+// 1.53/0.85/0.43/0.21 and 1.67/0.87/0.44/0.22 um, fraction kept 0.137 and 0.131; stroke |d| =
+// 4.44/2.56/2.42/1.63 and 3.61/3.37/2.26/1.55 um, fraction kept 0.37 and 0.43. The lappets must
+// actually bend (excursion > 5 % of L/2), else a small |d| would prove nothing.
 void quasi_static_swimmer() {
-  std::vector<double> d, f{4.0, 2.0, 1.0};
+  const std::vector<double> f{4.0, 2.0, 1.0, 0.5};
+  std::vector<double> sine, stroke;
+  const presets::JellyfishbotParameters reference;
   for (double fm : f) {
     const auto t0 = std::chrono::steady_clock::now();
     double excursion = 0;
-    d.push_back(cycle_displacement(fm, excursion));
-    std::cout << std::setprecision(5) << "Stokes swimmer, sinusoidal field f_m = " << fm
-              << " Hz: net displacement per cycle " << d.back() << " m, max tip excursion " << excursion << " m ("
-              << seconds_since(t0) << " s)\n";
+    magnetics::SinusoidalFieldParameters sp;
+    sp.amplitude = 3e-3;
+    sp.frequency = fm;
+    sine.push_back(steady_cycle_displacement(magnetics::SinusoidalField(sp), fm, excursion));
     EPHYRA_CHECK(excursion > 0.05 * 1e-3);
+    const double sine_excursion = excursion;
+    magnetics::JellyfishStrokeParameters jp = reference.stroke();
+    jp.frequency = fm;
+    jp.amplitude_prefactor = 0.3;
+    stroke.push_back(steady_cycle_displacement(magnetics::JellyfishStroke(jp), fm, excursion));
+    EPHYRA_CHECK(excursion > 0.05 * 1e-3);
+    std::cout << std::setprecision(4) << "Stokes swimmer, f_m = " << fm << " Hz: net displacement per steady cycle "
+              << sine.back() << " m (sine, tip excursion " << sine_excursion << " m), " << stroke.back()
+              << " m (paper's stroke, k = 0.3, tip excursion " << excursion << " m) (" << seconds_since(t0) << " s)\n";
   }
-  const double e1 = std::log(std::abs(d[0] / d[1])) / std::log(2.0);
-  const double e2 = std::log(std::abs(d[1] / d[2])) / std::log(2.0);
-  std::cout << "  |d| ~ f^p: p = " << e1 << " (4 -> 2 Hz), " << e2 << " (2 -> 1 Hz)\n";
-  EPHYRA_CHECK(std::abs(d[1]) < std::abs(d[0]));
-  EPHYRA_CHECK(std::abs(d[2]) < std::abs(d[1]));
-  EPHYRA_CHECK(std::abs(d[2]) < 0.5 * std::abs(d[0]));
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    std::cout << "  " << f[k - 1] << " -> " << f[k] << " Hz: |d| ~ f^p with p = "
+              << std::log(std::abs(sine[k - 1] / sine[k])) / std::log(f[k - 1] / f[k]) << " (sine), "
+              << std::log(std::abs(stroke[k - 1] / stroke[k])) / std::log(f[k - 1] / f[k]) << " (stroke)\n";
+    EPHYRA_CHECK(std::abs(sine[k]) < std::abs(sine[k - 1]));
+  }
+  const double sine_kept = std::abs(sine.back() / sine.front());
+  const double stroke_kept = std::abs(stroke.back() / stroke.front());
+  std::cout << "  fraction of |d| kept from 4 to 0.5 Hz: " << sine_kept << " (sine), " << stroke_kept << " (stroke)\n";
+  EPHYRA_CHECK(sine_kept < 0.25);
+  EPHYRA_CHECK(stroke_kept > 2 * sine_kept);
 }
 
 }  // namespace
