@@ -160,6 +160,20 @@ void bad_input() {
   SparseMatrix square(3, 3);
   square.makeCompressed();
   EPHYRA_CHECK(test::throws_with<std::invalid_argument>([&] { s.build(square, Vector::Ones(2)); }, "matching D"));
+  Vector x = Vector::Ones(3);
+  EPHYRA_CHECK(test::throws_with<std::invalid_argument>([&] { s.solve_in_place(x); }, "none was built"));
+  s.build(square, Vector::Ones(3));  // L = 0, D = I
+  s.solve_in_place(x);
+  EPHYRA_CHECK_NEAR(x, Vector::Ones(3), 0.0);
+  Vector wrong = Vector::Ones(4);
+  EPHYRA_CHECK(test::throws_with<std::invalid_argument>([&] { s.solve_in_place(wrong); }, "does not match"));
+  // an empty system builds and solves an empty vector
+  SparseMatrix empty(0, 0);
+  empty.makeCompressed();
+  s.build(empty, Vector(0));
+  Vector none(0);
+  s.solve_in_place(none);
+  EPHYRA_CHECK(s.supernodes() == 0 && s.size() == 0);
 }
 
 }  // namespace

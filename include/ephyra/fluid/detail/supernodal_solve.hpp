@@ -41,6 +41,14 @@ class SupernodalLdlt {
     if (strict_lower.rows() != n || diagonal.size() != n || !strict_lower.isCompressed())
       throw std::invalid_argument("SupernodalLdlt::build: needs a square, compressed L and a matching D");
     m_n = n;
+    m_first.assign(1, 0);
+    m_row_start.assign(1, 0);
+    m_value_start.assign(1, 0);
+    m_rows.clear();
+    m_values.clear();
+    m_inverse_diagonal.resize(0);
+    m_widest = m_tallest = 0;
+    if (n == 0) return;
     const int* outer = strict_lower.outerIndexPtr();
     const int* inner = strict_lower.innerIndexPtr();
     const double* values = strict_lower.valuePtr();
@@ -50,8 +58,6 @@ class SupernodalLdlt {
     // Partition the columns into chains c0 -> c0 + 1 -> ... of the elimination tree. The
     // block of a chain is [c0, last] U struct(L_{*,last}): every earlier column's structure
     // lies inside it, because struct(L_{*,j}) \ {parent(j)} is a subset of struct(L_{*,parent(j)}).
-    m_first.clear();
-    m_first.push_back(0);
     index_type actual = count(0) + 1;  // nonzeros of the current block, diagonal included
     for (index_type j = 1; j < n; ++j) {
       const index_type c0 = m_first.back();
@@ -116,6 +122,8 @@ class SupernodalLdlt {
   /// \brief x <- A^{-1} x: forward substitution with L, scaling by D^{-1}, backward with L^T.
   /// Allocates nothing.
   void solve_in_place(Vector& x) const {
+    if (x.size() != m_n || m_first.empty())
+      throw std::invalid_argument("SupernodalLdlt::solve_in_place: the vector does not match the factor (or none was built)");
     using Block = Eigen::Map<const Matrix, 0, Eigen::OuterStride<>>;
     const std::size_t supernodes = m_first.size() - 1;
     double* xv = x.data();
