@@ -46,17 +46,23 @@ void test_trigonometric_profile_closed_form() {
     const double phi = phase * s_bar;
     const MaterialMagnetization m = right.at(s_bar);
     EPHYRA_CHECK_NEAR(m.tangential, t0 + t1 * std::sin(phi) + t2 * std::cos(phi), 1e-9);
-    EPHYRA_CHECK_NEAR(m.normal, n0 + n1 * std::sin(phi) + n2 * std::cos(phi), 1e-9);
+    // the printed M_n is measured along -n (NormalSense::opposite_n, magnetization.hpp)
+    EPHYRA_CHECK_NEAR(m.normal, -(n0 + n1 * std::sin(phi) + n2 * std::cos(phi)), 1e-9);
   }
   // s_bar = 0 (the centre): phi = 0, M = M0 + M2.
   EPHYRA_CHECK_NEAR(right.at(0.0).tangential, -1.75e3, 1e-9);
-  EPHYRA_CHECK_NEAR(right.at(0.0).normal, -57.61e3, 1e-9);
+  EPHYRA_CHECK_NEAR(right.at(0.0).normal, 57.61e3, 1e-9);
+  TrigonometricMagnetizationParameters along = right.parameters();
+  along.normal_sense = NormalSense::along_n;
+  EPHYRA_CHECK_NEAR(TrigonometricMagnetization(along).at(0.0).normal, -57.61e3, 1e-9);
+  EPHYRA_CHECK_NEAR(TrigonometricMagnetization(along).at(0.37).tangential, right.at(0.37).tangential, 0.0);
 
   // phase = pi and s_bar = 1/2 give phi = pi/2: M = M0 + M1; s_bar = 1 gives phi = pi: M = M0 - M2.
   TrigonometricMagnetizationParameters p;
   p.tangential = {1.0e3, 2.0e3, 4.0e3};
   p.normal = {-8.0e3, 16.0e3, -32.0e3};
   p.phase = pi;
+  p.normal_sense = NormalSense::along_n;
   const TrigonometricMagnetization custom(p);
   EPHYRA_CHECK_NEAR(custom.at(0.5).tangential, 3.0e3, 1e-9);
   EPHYRA_CHECK_NEAR(custom.at(0.5).normal, 8.0e3, 1e-9);
@@ -183,11 +189,12 @@ void test_left_right_mirror_symmetry() {
 
     // The paper's own statement of the left lappet (Sec. IV C: M_t coefficients -30.37, -2.23,
     // 32.12 kA/m, M_n unchanged) refers to one axis s from left tip to right tip, i.e. a tangent
-    // pointing towards the centre: angle theta_left - pi, normal = that tangent rotated +90 deg.
+    // pointing towards the centre: angle theta_left - pi, and its printed M_n measured along that
+    // tangent rotated by -90 deg (NormalSense::opposite_n, magnetization.hpp).
     const double phi = 3.0 * s_bar;
     const MaterialMagnetization paper_left{-30.37e3 - 2.23e3 * std::sin(phi) + 32.12e3 * std::cos(phi),
                                            -3.86e3 - 26.25e3 * std::sin(phi) - 53.75e3 * std::cos(phi)};
-    EPHYRA_CHECK_NEAR(lab_magnetization(ml, theta_left), rotate(Vector2(paper_left.tangential, paper_left.normal),
+    EPHYRA_CHECK_NEAR(lab_magnetization(ml, theta_left), rotate(Vector2(paper_left.tangential, -paper_left.normal),
                                                                 theta_left - pi),
                       1e-10 * scale);
   }
@@ -431,6 +438,19 @@ void test_stroke_shape_parameters() {
   const double x90 = 1.0 - std::pow(0.1, 1.0 / 8.0);
   const double t90 = 0.2 * (0.30 + x90 * 0.483);
   EPHYRA_CHECK_NEAR(sharp_stroke.amplitude(t90), 10e-3 - 0.9 * 20e-3, 1e-12);
+
+  // Delay d: the field holds its peak for a share d of the contraction, then the same fall runs
+  // over the remaining 1 - d (here q = 8: 90 % of the drop within x90 of what is left).
+  JellyfishStrokeParameters late = sharp;
+  late.contraction_delay = 0.6;
+  const JellyfishStroke late_stroke(late);
+  EPHYRA_CHECK_NEAR(late_stroke.amplitude(0.2 * (0.30 + 0.3 * 0.483)), 10e-3, 1e-15);
+  EPHYRA_CHECK_NEAR(late_stroke.amplitude(0.2 * (0.30 + 0.6 * 0.483)), 10e-3, 1e-12);
+  EPHYRA_CHECK_NEAR(late_stroke.amplitude(0.2 * (0.30 + (0.6 + 0.4 * x90) * 0.483)), 10e-3 - 0.9 * 20e-3, 1e-12);
+  const CycleSamples ls = sample_cycle(late_stroke, 0.0);
+  EPHYRA_CHECK(non_increasing(ls.contraction));
+  EPHYRA_CHECK_NEAR(ls.maximum - ls.minimum, 20e-3, 1e-12);
+  EPHYRA_CHECK_NEAR(late_stroke.amplitude(0.2 * 0.783 - 1e-12), late_stroke.amplitude(0.2 * 0.783 + 1e-12), 1e-9);
 }
 
 // Table I variants (/work/shared/reference/table1_phases.csv): every split is accepted, and the
@@ -523,6 +543,8 @@ void test_bad_input_rejected() {
   EPHYRA_CHECK(rejects_naming(stroke_with([](auto& p) { p.glide_drift = -0.1; }), "glide_drift"));
   EPHYRA_CHECK(rejects_naming(stroke_with([](auto& p) { p.amplitude_prefactor = -1.0; }), "amplitude_prefactor"));
   EPHYRA_CHECK(rejects_naming(stroke_with([](auto& p) { p.direction = Vector2::Zero(); }), "jellyfish_stroke.direction"));
+  EPHYRA_CHECK(rejects_naming(stroke_with([](auto& p) { p.contraction_delay = 0.99; }),
+                              "jellyfish_stroke.contraction_delay = 0.99"));
   // The defaults (the paper's reference case) are valid.
   bool defaults_valid = true;
   try {

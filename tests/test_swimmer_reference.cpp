@@ -67,12 +67,16 @@ presets::JellyfishbotParameters reference_parameters(const Options& o) {
   p.contraction_fraction = 0.483;
   p.glide_fraction = 0.217;
   p.field_prefactor = 1.0;
-  // ... and its free shape, PINNED to the preset's calibration of 2026-12-12
-  // (presets/jellyfishbot.hpp: offset -6 mT, a = 5, q = 40, drift 0)
-  p.stroke_offset = -6.0e-3;
-  p.relaxation_easing = 5.0;
-  p.contraction_sharpness = 40.0;
+  // ... and its free shape, PINNED to the preset's calibration of 2026-12-12, session 3
+  // (presets/jellyfishbot.hpp: offset -11 mT, a = 20, q = 30, drift 0, delay 0.85)
+  p.stroke_offset = -11.0e-3;
+  p.relaxation_easing = 20.0;
+  p.contraction_sharpness = 30.0;
   p.glide_drift = 0.0;
+  p.contraction_delay = 0.85;
+  // the printed M_n read along -n (magnetics/magnetization.hpp), pinned as well
+  p.magnetization = magnetics::TrigonometricMagnetizationParameters{};
+  p.magnetization.normal_sense = magnetics::NormalSense::opposite_n;
   // coarse discretisation: 20 elements per lappet (0.05 mm), 0.1 mm fluid elements at the
   // swimmer (two collocation points per element: every node), dt = 0.25 ms, the paper's Newmark
   p.beam_elements = 40;
@@ -437,7 +441,7 @@ int main(int argc, char** argv) {
   // These figures were recorded from this very run (GCC 12.2, Release, 2026-12-12) with the
   // parameters of reference_parameters(): they say nothing about whether the swimmer is right,
   // only that it has not changed. The stroke is the preset's calibrated one, whose steady speed
-  // stays far below the paper's (presets/jellyfishbot.hpp); this is the first cycle from rest. When a change of the physics or the numerics is intended, re-record:
+  // stays below the paper's (presets/jellyfishbot.hpp); this is the first cycle from rest. When a change of the physics or the numerics is intended, re-record:
   //     build/tests/test_swimmer_reference --record
   // and paste the printed lines here, saying in the commit message what moved them and why.
   //
@@ -452,15 +456,16 @@ int main(int argc, char** argv) {
   //   * the coupled Newton tolerance: 1e-10 or 1e-12 instead of the 1e-11 pinned here moves
   //     them by at most 7e-16 m (the body, at 1e-10; the tips by <= 2e-17 m).
   // The tolerance is a decade above the largest of these. A real change is 5 to 8 decades above
-  // it: +1 % of E moves the body displacement by 2.3e-9 m and the tip coordinates by 0.8e-7 to
-  // 1.2e-6 m; +1 % of the field range moves the body by 2.5e-6 m and the tips by 1.4e-8 to
-  // 7.0e-7 m (--youngs-scale 1.01 or --field-scale 1.01 shows the checks failing). Re-recorded
-  // for the calibrated stroke; the build and compiler comparisons above were made for the
-  // previous (uncalibrated) shape, and the Newton-tolerance and sensitivity figures for this one.
+  // it: +1 % of E moves the body displacement by 4.8e-6 m and the tip coordinates by 3.2e-7 to
+  // 2.0e-5 m; +1 % of the field range moves the body by 6.8e-6 m and the tips by 2.2e-7 to
+  // 9.0e-6 m (--youngs-scale 1.01 or --field-scale 1.01 shows the checks failing). Re-recorded
+  // for the calibration of M_n along -n with the contraction delay (session 3); the build and
+  // compiler comparisons above were made for an earlier shape, the Newton-tolerance and
+  // sensitivity figures for this one.
   {
-    constexpr double body_displacement = 0.00048818604880118807;
-    const Vector2 tip_end(0.00056778081692256143, -0.00064373961063253428);
-    const Vector2 tip_mid(0.00057501147961497149, -0.00063855343761706122);
+    constexpr double body_displacement = 0.0012585390925248985;
+    const Vector2 tip_end(0.00020504859361949145, -0.00089942130455052094);
+    const Vector2 tip_mid(0.00095778005763905931, -0.00025820108508624925);
     constexpr double tolerance = 1e-14;  // m
     EPHYRA_CHECK_NEAR(r.body_displacement, body_displacement, tolerance);
     EPHYRA_CHECK_NEAR(r.tip_end.x(), tip_end.x(), tolerance);
@@ -472,32 +477,32 @@ int main(int argc, char** argv) {
 
   // ---- (2a) energy balance over the cycle ------------------------------------------------------
   // The two discrete identities (see the comment above Gauss5) must close. Beam: up to the
-  // Newton residual admitted at each step, summed |r_b| |Dd| (newton_bound; 1.2e-7 of the
+  // Newton residual admitted at each step, summed |r_b| |Dd| (newton_bound; 1e-7 of the
   // magnetic work here), the central difference of the material angle adding 1e-6 of its h = 1
   // error (2e-8 J/m): 2e-14 J/m. Fluid: the direct solve with refinement, a 1e-14 pressure
   // regularisation and round-off (7e-15 of the work measured); bound 1e-10.
   EPHYRA_CHECK(std::abs(beam_residual) <= r.newton_bound + 1e-12 * r.w_magnetic);
   EPHYRA_CHECK(std::abs(fluid_residual) <= 1e-10 * r.w_to_fluid_fluid);
   // Physics: the power into the fluid is non-negative (viscous dissipation, which is >= 0, plus
-  // the kinetic energy of a Re = 0.3 flow, 1e-9 of it here) over every tenth of the cycle, and
+  // the kinetic energy of a Re = 0.3 flow, 4e-5 of it here) over every tenth of the cycle, and
   // the magnetic work goes into the fluid's dissipation and the beam's energy. The remainder is
   // the time discretisation's, all first order in dt for gamma = 1 and each computed above:
-  // Newmark's dissipation in the beam (2.3 % of the work at dt = 0.25 ms), backward Euler's in
-  // the fluid (0.4 %), the interface difference (0.25 %) and the explicit convection (0.02 %):
-  // 2.4 % net, bounded by 5 %.
+  // Newmark's dissipation in the beam (3.6 % of the work at dt = 0.25 ms), backward Euler's in
+  // the fluid (0.4 %), the interface difference (0.12 %) and the explicit convection (0.03 %):
+  // 3.8 % net, bounded by 5 %.
   EPHYRA_CHECK(r.w_to_fluid_beam > 0);
   EPHYRA_CHECK(r.min_window_power > 0);
   EPHYRA_CHECK(r.viscous > 0);
   // kinetic energy / dissipation per cycle <= rho_f (L/2)^2 / (mu T) = 0.075 (an unsteady
-  // Reynolds number); 1.7e-9 here, at the end of the glide
+  // Reynolds number); 4e-5 here, at the end of the glide
   EPHYRA_CHECK(std::abs(r.fluid_kinetic) < 0.075 * r.viscous);
   const double physical = r.beam_kinetic + r.beam_strain + r.fluid_kinetic + r.viscous;
   EPHYRA_CHECK(std::abs(r.w_magnetic - physical) < 0.05 * r.w_magnetic);
   // Newmark with gamma > 1/2 dissipates (Hughes, The Finite Element Method, 2000, Ch. 9): its
   // numerical dissipation is positive and is the trapezoidal remainder
   // 1/2 Dq^T (2/3 K(q_{n+1}) + 1/3 K(q_n)) Dq to O(|Dq|^4); the quartic term is not small here
-  // (per-step rotations up to 0.033 rad against the stiff axial mode of the corotational
-  // element: 6 % measured), bound 15 %. Backward Euler's dissipation is positive.
+  // (large per-step rotations against the stiff axial mode of the corotational element: 3 %
+  // measured for this stroke, 6 % for an earlier one), bound 15 %. Backward Euler's dissipation is positive.
   EPHYRA_CHECK(beam_numerical > 0);
   EPHYRA_CHECK(std::abs(beam_numerical - r.dissipation_estimate) < 0.15 * r.dissipation_estimate);
   EPHYRA_CHECK(r.backward_euler > 0);

@@ -165,8 +165,10 @@ using StokesSwimmer = Swimmer<beam::CorotationalBeam, fluid::StokesFluid, coupli
 // Net body displacement over the second cycle (the first, from rest, carries the start-up
 // transient; the third repeats the second to 4 digits) for the coarse swimmer of
 // test_swimmer.cpp in a Stokes fluid; beam density = fluid density = 1500 kg/m^3 (Re = rho_f
-// L^2 f / mu = 0.24 at 4 Hz, falling like f). The time step is fixed, dt = 1 ms, so that the
-// stroke's sharp fall is resolved alike at every f (7 steps at 4 Hz). `excursion` returns the
+// L^2 f / mu = 0.24 at 4 Hz, falling like f). The time step is fixed, dt = 1 ms, rather than a
+// number of steps per cycle, so that the slow cycles are not resolved more coarsely; the stroke's
+// fall then takes about 1.4 steps at 4 Hz and 11 at 0.5 Hz, which is why its figures move with dt
+// (see below). `excursion` returns the
 // largest tip displacement from the straight lappet.
 template <class Field>
 double steady_cycle_displacement(const Field& field, double frequency, double& excursion) {
@@ -207,18 +209,18 @@ double steady_cycle_displacement(const Field& field, double frequency, double& e
 //
 // The paper's stroke (JellyfishStroke with the preset's calibrated shape, scaled by k = 0.3 to a
 // 6 mT range so that this light swimmer's lappets do not fold through the axis) is the contrast:
-// its fall is a near-step, 90 % of the drop within 2.7 % of the period (sharpness q = 40), 7 ms
-// at 4 Hz and still only 54 ms at 0.5 Hz, not slow against the lappets' relaxation, so the
-// contraction does not become quasi-static and the stroke keeps swimming while the sine's
-// displacement vanishes.
+// its rise and its fall are near-steps (10-90 % of the rise within 1.6 % of the period, 90 % of
+// the fall within 0.54 %: easing a = 20, sharpness q = 30 after the delay), 1.4 ms for the fall at
+// 4 Hz and still only 11 ms at 0.5 Hz, not slow against the lappets' relaxation, so the strokes
+// do not become quasi-static and the stroke keeps swimming while the sine's displacement vanishes.
 // Asserted: over the same eightfold fall of f the stroke keeps more than twice the fraction of
 // its displacement that the sine keeps. (With a field of one fixed direction the quasi-static
-// shapes still form a one-parameter family, so the stroke too must retrace its shapes once
-// 0.027 T is long against the relaxation time; that limit lies far below these frequencies.)
-// Measured while writing the test, steady cycles at dt = 1 ms and 0.5 ms: sine |d| =
-// 1.53/0.85/0.43/0.21 and 1.67/0.87/0.44/0.22 um, fraction kept 0.137 and 0.131; stroke |d| =
-// 4.44/2.56/2.42/1.63 and 3.61/3.37/2.26/1.55 um, fraction kept 0.37 and 0.43. The lappets must
-// actually bend (excursion > 5 % of L/2), else a small |d| would prove nothing.
+// shapes still form a one-parameter family, so the stroke too must retrace its shapes once its
+// steps are long against the relaxation time; that limit lies far below these frequencies.)
+// Measured while writing the test, steady cycles: sine |d| = 1.50/0.77/0.39/0.20 um at dt = 1 ms,
+// fraction kept 0.131; stroke |d| = 4.84/3.75/2.79/2.56 um at dt = 1 ms and 3.21/3.22/2.89/2.62 um
+// at 0.5 ms (the 1.4 ms fall at 4 Hz is barely resolved), fraction kept 0.53 and 0.82. The
+// lappets must actually bend (excursion > 5 % of L/2), else a small |d| would prove nothing.
 void quasi_static_swimmer() {
   const std::vector<double> f{4.0, 2.0, 1.0, 0.5};
   std::vector<double> sine, stroke;

@@ -22,7 +22,7 @@
 // beam elements, dt = 0.1 ms, the fluid grid chosen by examples/convergence), 10 cycles as in the
 // paper's Fig. 6. `--coarse` is a quick look (40 elements, dt = 0.25 ms, 0.1 mm fluid elements).
 // The stroke's free shape parameters are the preset's calibration (presets/jellyfishbot.hpp): the
-// closest the waveform family comes to the paper's 2.07 mm/s is about 0.31 mm/s, and the program
+// closest the waveform family comes to the paper's 2.07 mm/s is about 1.27 mm/s, and the program
 // says so next to the speed it measures.
 //
 // `--validate` runs fast checks against independent references: the half-domain swimmer and the
@@ -82,8 +82,9 @@ void print_help() {
       "  --elements N       beam elements on the whole swimmer, even, >= 2       default %d\n"
       "  --fine-size H      fluid element size at the swimmer (m), > 0           default %g m\n"
       "  --coarse           quick look: 40 elements, dt = 0.25 ms, 0.1 mm fluid elements (give it first)\n"
-      "  --stroke-offset B, --relaxation-easing A, --contraction-sharpness Q, --glide-drift D\n"
-      "                     the stroke's free shape (jellyfish_stroke.hpp)     default %g T, %g, %g, %g\n"
+      "  --stroke-offset B, --relaxation-easing A, --contraction-sharpness Q, --glide-drift D,\n"
+      "  --contraction-delay E\n"
+      "                     the stroke's free shape (jellyfish_stroke.hpp)     default %g T, %g, %g, %g, %g\n"
       "  --mode M           half (symmetry line) or full                         default half\n"
       "  --bottom B         at-rest (u = 0) or moving (u = frame velocity)       default at-rest\n"
       "  --variant S        Table I stroke split S1..S9                          default S1\n"
@@ -94,11 +95,11 @@ void print_help() {
       "  --validate         fast checks against independent references; exit 1 on failure\n"
       "  --help             this text\n\n"
       "The stroke's shape is calibrated on the reference case (presets/jellyfishbot.hpp); the paper's\n"
-      "2.07 mm/s is out of its reach (about 0.31 mm/s at best).\n"
+      "2.07 mm/s is out of its reach (about 1.27 mm/s at best).\n"
       "Exit codes: 0 ok, 1 failure, 2 bad command line.\n",
       o.cycles, o.swimmer.actuation_frequency, o.swimmer.field_range, o.swimmer.time_step, o.swimmer.beam_elements,
       o.swimmer.fluid_fine_size, o.swimmer.stroke_offset, o.swimmer.relaxation_easing, o.swimmer.contraction_sharpness,
-      o.swimmer.glide_drift, o.output_directory.string().c_str());
+      o.swimmer.glide_drift, o.swimmer.contraction_delay, o.output_directory.string().c_str());
 }
 
 Options parse_command_line(int argc, char** argv) {
@@ -133,6 +134,7 @@ Options parse_command_line(int argc, char** argv) {
     else if (name == "--relaxation-easing") p.relaxation_easing = r.number();
     else if (name == "--contraction-sharpness") p.contraction_sharpness = r.number();
     else if (name == "--glide-drift") p.glide_drift = r.number();
+    else if (name == "--contraction-delay") p.contraction_delay = r.number();
     else if (name == "--mode") {
       const std::string& m = r.value();
       if (m == "half") o.mode = DomainMode::half;
@@ -180,10 +182,10 @@ void print_parameters(const Options& o) {
               p.fluid_density, p.domain_width * 1e3, p.domain_height * 1e3,
               p.bottom == presets::BottomBoundary::at_rest ? "at rest (u = 0)" : "moving with the frame", p.reynolds_number());
   std::printf("  stroke f_m = %g Hz, range %g mT x k = %g, split %.4g / %.4g / %.4g; shape: offset %g mT, a = %g,"
-              " q = %g, drift %g\n",
+              " q = %g, drift %g, delay %g\n",
               p.actuation_frequency, p.field_range * 1e3, p.field_prefactor, p.relaxation_fraction,
               p.contraction_fraction, p.glide_fraction, p.stroke_offset * 1e3, p.relaxation_easing,
-              p.contraction_sharpness, p.glide_drift);
+              p.contraction_sharpness, p.glide_drift, p.contraction_delay);
   std::printf("  beam %d elements, dt = %g s, Newmark gamma = %g beta = %g; fluid elements %g mm at the swimmer\n",
               p.beam_elements, p.time_step, p.newmark_gamma, p.newmark_beta, p.fluid_fine_size * 1e3);
   analysis::NondimensionalParameters nd;

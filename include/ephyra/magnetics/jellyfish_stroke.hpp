@@ -5,17 +5,19 @@
 //
 // One cycle, tau = cycle fraction in [0, 1), b_lo = offset - range/2, b_hi = offset + range/2:
 //   relaxation  tau in [0, r):         b = b_start + (b_hi - b_start) S(x),  S(x) = x^a / (x^a + (1-x)^a)
-//   contraction tau in [r, r + c):     b = b_hi - range (1 - (1 - x)^q)
+//   contraction tau in [r, r + c):     b = b_hi - range (1 - (1 - y)^q),  y = max(0, (x - d) / (1 - d))
 //   glide       tau in [r + c, 1):     b = b_lo + drift range (3x^2 - 2x^3),   b_start = b_lo + drift range
 // with x the fraction of the current phase elapsed, a = relaxation_easing, q = contraction_sharpness,
-// drift = glide_drift, and the field is k b(t) along `direction` (k = Table II's prefactor).
+// d = contraction_delay (the field holds at its peak for that share of the contraction before it
+// falls), drift = glide_drift, and the field is k b(t) along `direction` (k = Table II's prefactor).
 // The waveform is continuous; its derivative is continuous except at the peak (the sharp onset of
 // the contraction). A phase of zero length is never entered: the field then steps between the
 // neighbouring levels (Table I, S8 = 50/0/50 and S9 = 0/50/50), with no division by zero.
 // The shape parameters are not in the paper; any calibration of them is the caller's (DESIGN.md,
-// "Known slips"). Defaults here: symmetric about zero, a = 2, q = 6, drift = 0, a neutral shape
-// that swims backward (-0.43 mm/s) with the paper's swimmer; presets::jellyfishbot carries the
-// reference-case calibration (offset -6 mT, a = 5, q = 40, drift 0; presets/jellyfishbot.hpp).
+// "Known slips"). Defaults here: symmetric about zero, a = 2, q = 6, d = 0, drift = 0, a neutral
+// shape that swims backward (-0.21 mm/s) with the paper's swimmer; presets::jellyfishbot carries
+// the reference-case calibration (offset -11 mT, a = 20, q = 30, d = 0.85, drift 0;
+// presets/jellyfishbot.hpp).
 #pragma once
 
 #include <cmath>
@@ -47,6 +49,8 @@ struct JellyfishStrokeParameters {
                                       ///< holds 90 % of it), then a flat approach to the minimum
   double glide_drift = 0.0;           ///< in [0, 0.5]: fraction of the range the field creeps back up
                                       ///< during the glide (0 = held exactly at the minimum)
+  double contraction_delay = 0.0;     ///< d in [0, 0.95]: share of the contraction phase the field
+                                      ///< holds at its peak before the fall (0 = falls at the onset)
 
   double amplitude_prefactor = 1.0;      ///< k of Table II: the field is k times the shape, >= 0
   Vector2 direction = Vector2::UnitY();  ///< field direction (normalised); the paper's is +y
@@ -76,6 +80,7 @@ struct JellyfishStrokeParameters {
     require_in_range("jellyfish_stroke.relaxation_easing", relaxation_easing, 1.0, 20.0);
     require_in_range("jellyfish_stroke.contraction_sharpness", contraction_sharpness, 1.0, 50.0);
     require_in_range("jellyfish_stroke.glide_drift", glide_drift, 0.0, 0.5);
+    require_in_range("jellyfish_stroke.contraction_delay", contraction_delay, 0.0, 0.95);
     require_non_negative("jellyfish_stroke.amplitude_prefactor", amplitude_prefactor);
     (void)detail::unit_direction("jellyfish_stroke.direction", direction);
   }
@@ -133,7 +138,9 @@ class JellyfishStroke {
       b = start + (high - start) * ease(x, p.relaxation_easing);
     } else if (tau < m_contraction_end) {  // entered only if the contraction has positive length
       const double x = (tau - m_relaxation_end) / (m_contraction_end - m_relaxation_end);
-      b = high - range * (1.0 - std::pow(1.0 - x, p.contraction_sharpness));
+      const double d = p.contraction_delay;
+      const double y = x <= d ? 0.0 : (x - d) / (1.0 - d);  // the fall's own elapsed fraction
+      b = high - range * (1.0 - std::pow(1.0 - y, p.contraction_sharpness));
     } else {  // tau < 1, so the glide has positive length here
       const double x = (tau - m_contraction_end) / (1.0 - m_contraction_end);
       b = low + p.glide_drift * range * x * x * (3.0 - 2.0 * x);

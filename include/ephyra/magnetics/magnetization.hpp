@@ -15,6 +15,15 @@
 // coefficients", Sec. IV C): it runs one curvilinear axis s from the left tip to the right tip,
 // so its left-lappet tangent points TOWARDS the centre (+x). Flipping that frame (t, n) -> (-t, -n)
 // turns the paper's (-M_t, +M_n) into ephyra's (+M_t, -M_n): the same lab vector field.
+//
+// Which way the paper's own normal points it does not say. Its Sec. IV C does describe what
+// M_n does (Fig. 12(c)): making M0 of M_n more negative improves the swimming up to an optimum
+// near -25 kA/m, beyond which the lappets deform so much that they self-lock, and raising M0
+// towards zero and beyond makes the swimmer slower. The reference jellyfishbot reproduces all
+// three only if the printed M_n is measured along t rotated by -90 deg (-y on the undeformed
+// right lappet); along +90 deg its speed rises with M0 instead and more negative M0 bends the
+// lappets less (tests/test_swimmer_magnetization.cpp). TrigonometricMagnetizationParameters
+// therefore reads the printed coefficients along -n by default (NormalSense::opposite_n).
 #pragma once
 
 #include <cmath>
@@ -110,14 +119,24 @@ struct TrigonometricCoefficients {
   [[nodiscard]] TrigonometricCoefficients negated() const { return {-m0, -m1, -m2}; }
 };
 
+/// \brief Along which normal the M_n coefficients of Eq. (8) are measured, relative to the
+/// material normal n = t rotated by +90 deg (see the file comment).
+enum class NormalSense {
+  along_n,     ///< M_n along n: +y on the undeformed right lappet
+  opposite_n,  ///< M_n along -n, t rotated by -90 deg: -y on the undeformed right lappet (the paper's)
+};
+
 /// \brief Parameters of the paper's profile, Eq. (8)-(9). Defaults: the reference right lappet.
 ///
 /// Reference values (Sec. IV C; /work/shared/reference/jellyfishbot_reference.csv):
-/// M_t = 30.37, 2.23, -32.12 kA/m; M_n = -3.86, -26.25, -53.75 kA/m; phase = 3.
+/// M_t = 30.37, 2.23, -32.12 kA/m; M_n = -3.86, -26.25, -53.75 kA/m; phase = 3. The
+/// coefficients are kept as printed; `normal_sense` says which way the printed M_n points.
 struct TrigonometricMagnetizationParameters {
   TrigonometricCoefficients tangential{30.37e3, 2.23e3, -32.12e3};  ///< M_t coefficients (A/m)
   TrigonometricCoefficients normal{-3.86e3, -26.25e3, -53.75e3};    ///< M_n coefficients (A/m)
   double phase = 3.0;  ///< phi = phase * s_bar, Eq. (9) (dimensionless)
+  /// Direction of the printed M_n: the paper's is opposite to n, as its Fig. 12(c) trends show.
+  NormalSense normal_sense = NormalSense::opposite_n;
 
   void validate() const {
     require_finite("trigonometric_magnetization.tangential.m0", tangential.m0, "A/m");
@@ -130,7 +149,9 @@ struct TrigonometricMagnetizationParameters {
   }
 };
 
-/// \brief The remnant magnetization of Eq. (8)-(9), tangential and normal parts in the material frame.
+/// \brief The remnant magnetization of Eq. (8)-(9), tangential and normal parts in the material
+/// frame: at(s_bar).normal is the component along n, i.e. the printed M_n times -1 for
+/// NormalSense::opposite_n.
 class TrigonometricMagnetization {
  public:
   /// \brief The reference right lappet.
@@ -168,7 +189,8 @@ class TrigonometricMagnetization {
     const double c = std::cos(phi);
     const auto& t = m_parameters.tangential;
     const auto& n = m_parameters.normal;
-    return {t.m0 + t.m1 * s + t.m2 * c, n.m0 + n.m1 * s + n.m2 * c};
+    const double sense = m_parameters.normal_sense == NormalSense::along_n ? 1.0 : -1.0;
+    return {t.m0 + t.m1 * s + t.m2 * c, sense * (n.m0 + n.m1 * s + n.m2 * c)};
   }
 
  private:

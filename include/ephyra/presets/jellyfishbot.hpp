@@ -4,25 +4,25 @@
 //
 // Stroke calibration (done once, on the reference case only). The paper does not give the field
 // waveform B0(t) as numbers (DESIGN.md, "Known slips"), so magnetics::JellyfishStroke builds it
-// from what the paper states and leaves four shape parameters free: the mid level (offset), the
-// relaxation easing a, the contraction sharpness q and the glide drift. They were fitted to the
-// reference speed c = 2.07 mm/s (Sec. III B) with everything else at the reference values:
-// Nelder-Mead on the steady speed (third cycle from rest; the run is periodic from the second),
-// 40 beam elements, dt = 0.25 ms, 0.1 mm fluid elements at the swimmer, 48 evaluations, bounds
-// |offset| <= 15 mT, a in [1, 20], q in [1, 50], drift in [0, 0.5]. No shape of the family
-// reaches the target: the speed peaks at c = 0.315 mm/s (C = 0.15) for an offset of about -6 mT
-// (the field swings between -16 and +4 mT, so the lappets spend the cycle bent down), a gentle
-// rise (a about 5) and an almost instant fall (q of 40 or more), with no glide drift. The rounded
-// optimum kept below (offset -6 mT, a = 5, q = 40, drift 0) gives 0.3145 mm/s on that grid and
-// 0.3121 mm/s at the default discretisation (100 elements, dt = 0.1 ms, 0.04 mm fluid elements).
-// Other waveforms bear the ceiling out: square waves between -20 and 0 mT give 0.24-0.26 mm/s
-// for any duty cycle; the symmetric default shape (offset 0, a = 2, q = 6) swims BACKWARD at
-// -0.43 mm/s, and a positive offset faster backward still (up to -1.1 mm/s at +5 mT). With the
-// printed parameters the model swims about 0.06 mm per cycle, against the paper's 0.41 mm: the
-// stroke is calibrated as far as its free parameters allow, and the factor of about 7 that remains
-// is a finding about the paper's model, not something a waveform can fix. Reproduce one point
-// with `examples/jellyfishbot --stroke-offset ... --relaxation-easing ... --contraction-sharpness
-// ... --glide-drift ...`.
+// from what the paper states and leaves five shape parameters free: the mid level (offset), the
+// relaxation easing a, the contraction sharpness q, the contraction delay d (how long the field
+// holds its peak before the sharp fall) and the glide drift. They were fitted to the reference
+// speed c = 2.07 mm/s (Sec. III B) with everything else at the reference values: Nelder-Mead on
+// the steady speed (third cycle from rest; the run is periodic from the second), 40 beam
+// elements, dt = 0.25 ms, 0.1 mm fluid elements at the swimmer, two starts of about 80
+// evaluations each, bounds |offset| <= 15 mT, a in [1, 20], q in [1, 50], d in [0, 0.95], drift
+// in [0, 0.5]. Both starts end at the same shape: an offset of -11 mT (the field swings between
+// -21 and -1 mT), a near-step rise in mid-relaxation (a at its bound 20), the peak held for 85 %
+// of the contraction, then a sharp fall (q about 20 to 36; the speed is flat in q) and no drift:
+// close to a square wave. The rounded optimum kept below (offset -11 mT, a = 20, q = 30, d = 0.85,
+// drift 0) gives 1.302 mm/s on that grid and 1.265 mm/s (C = 0.61) at the default discretisation
+// (100 elements, dt = 0.1 ms, 0.04 mm fluid elements). The target is not reached: the model
+// swims 0.25 mm per cycle against the paper's 0.41 mm. Without the delay (the fall at the onset
+// of the contraction) the family peaks at 0.65 mm/s, or 0.78 mm/s with the drift at its bound.
+// The fit assumes the paper's M_n points along t rotated by -90 deg, which its Fig. 12(c) trends
+// require (magnetics/magnetization.hpp); read along +90 deg, the same family without the delay
+// peaked at 0.31 mm/s. Reproduce one point with `examples/jellyfishbot --stroke-offset ...
+// --relaxation-easing ... --contraction-sharpness ... --contraction-delay ... --glide-drift ...`.
 #pragma once
 
 #include <cmath>
@@ -169,10 +169,11 @@ struct JellyfishbotParameters {
   double glide_fraction = 0.217;
   double field_prefactor = 1.0;          ///< k of Table II (1 for the reference fluid)
   // free stroke shape parameters, calibrated on the reference case (see the file comment)
-  double stroke_offset = -6.0e-3;      ///< mid level of B0 (T): the field swings from -16 to +4 mT
-  double relaxation_easing = 5.0;      ///< a of the relaxation rise
-  double contraction_sharpness = 40.0; ///< q of the contraction fall (90 % of it in 5.6 % of the phase)
+  double stroke_offset = -11.0e-3;     ///< mid level of B0 (T): the field swings from -21 to -1 mT
+  double relaxation_easing = 20.0;     ///< a of the relaxation rise (20: a near-step at mid-phase)
+  double contraction_sharpness = 30.0; ///< q of the contraction fall (90 % of it in 7.4 % of what follows the delay)
   double glide_drift = 0.0;            ///< share of the range recovered in the glide
+  double contraction_delay = 0.85;     ///< share of the contraction the field holds at its peak
   // ---- reference results, for comparison only ----
   double reference_speed = 2.07e-3;        ///< c (m/s), steady state, Sec. III B
   double optimum_field_range = 30.5e-3;    ///< field range of peak speed (T), Sec. IV C
@@ -219,6 +220,7 @@ struct JellyfishbotParameters {
     s.relaxation_easing = relaxation_easing;
     s.contraction_sharpness = contraction_sharpness;
     s.glide_drift = glide_drift;
+    s.contraction_delay = contraction_delay;
     s.amplitude_prefactor = field_prefactor;
     return s;
   }
