@@ -114,7 +114,7 @@ void print_help() {
       "  --cycles N       stroke cycles per run, integer >= 1; c is from the last default 3\n"
       "  --values a,b,..  override the chosen study's sequence (needs one --study; sorted coarse\n"
       "                   to fine): beam elements (even), dt in s, grid element size in mm\n"
-      "                   (the largest fluid element scales with it)\n"
+      "                   (the far field keeps the preset's largest element and growth)\n"
       "  --output DIR     writes DIR/convergence.csv after every run            default ./convergence_output\n"
       "  --validate       fast checks: order solver, the swimmer's dt order (1 for gamma = 1, 2 for\n"
       "                   gamma = 1/2 from a zero field); exit 1 on failure\n"

@@ -225,11 +225,14 @@ class SchurPointCoupling {
       m_union_w.reserve(static_cast<std::size_t>(cap));
       const bool room = cap <= 2048;
       m_w.resize(room ? cap : 0, room ? cap : 0);
+      m_w_next.resize(room ? cap : 0, room ? cap : 0);
+      m_old_position.reserve(static_cast<std::size_t>(cap));
       m_t.resize(room ? cap : 0, m);
       m_w_valid = false;
     }
     if (m_x0.size() != fluid.num_dofs()) {
       m_x0.setZero(fluid.num_dofs());
+      m_point_forces.setZero(fluid.num_dofs());
       m_x.setZero(fluid.num_dofs());
     }
     if (m_v.size() != beam_dofs || m_z.cols() != m) {
@@ -315,16 +318,32 @@ class SchurPointCoupling {
     m_union.erase(std::unique(m_union.begin(), m_union.end()), m_union.end());
     const auto nu = static_cast<index_type>(m_union.size());
     if (!m_w_valid || m_union != m_union_w) {
-      if (m_w.rows() < nu) {  // only when prepare() left no room for every slot
+      // The previous W already holds every pair of slots that stayed in the union: copy those
+      // from it (a dense block, read almost in order) and read from the influence cache, whose
+      // packed triangle is scattered over memory, only the pairs with a new slot.
+      if (m_w_next.rows() < nu) {  // only when prepare() left no room for every slot
         const index_type grown = std::max(nu, m_w.rows() + m_w.rows() / 2);
-        m_w.resize(grown, grown);
+        m_w_next.resize(grown, grown);
       }
-      for (index_type a = 0; a < nu; ++a)
-        for (index_type b = 0; b <= a; ++b) {
-          const double w = m_cache(m_union[static_cast<std::size_t>(a)], m_union[static_cast<std::size_t>(b)]);
-          m_w(a, b) = w;
-          m_w(b, a) = w;
+      m_old_position.assign(static_cast<std::size_t>(nu), -1);
+      if (m_w_valid) {  // both unions are sorted: one merge walk
+        std::size_t k = 0;
+        for (std::size_t a = 0; a < m_union.size(); ++a) {
+          while (k < m_union_w.size() && m_union_w[k] < m_union[a]) ++k;
+          if (k < m_union_w.size() && m_union_w[k] == m_union[a]) m_old_position[a] = static_cast<int>(k);
         }
+      }
+      for (index_type b = 0; b < nu; ++b) {
+        const int pb = m_old_position[static_cast<std::size_t>(b)];
+        for (index_type a = b; a < nu; ++a) {
+          const int pa = m_old_position[static_cast<std::size_t>(a)];
+          m_w_next(a, b) = pa >= 0 && pb >= 0 ? m_w(pa, pb)
+                                              : m_cache(m_union[static_cast<std::size_t>(a)], m_union[static_cast<std::size_t>(b)]);
+        }
+      }
+      for (index_type b = 0; b < nu; ++b)
+        for (index_type a = b + 1; a < nu; ++a) m_w_next(b, a) = m_w_next(a, b);
+      m_w.swap(m_w_next);
       m_union_w = m_union;
       m_w_valid = true;
     }
@@ -522,12 +541,18 @@ class SchurPointCoupling {
       }
     }
 
-    // second fluid back-solve with the converged forces
+    // second fluid back-solve, of the converged point forces alone: by linearity
+    // x = A^-1 (b + P^T lambda) = x0 + A^-1 P^T lambda, and the forces' right-hand side is
+    // nonzero only at the stencils' dofs, so its forward substitution skips most of a sparse
+    // direct factor (fluid/detail/supernodal_solve.hpp)
+    m_point_forces.setZero();
     for (std::size_t i = 0; i < np; ++i) {
       const auto r = 2 * static_cast<index_type>(i);
-      fluid.add_point_force(Vector2(m_position[r], m_position[r + 1]), Vector2(m_lambda[r], m_lambda[r + 1]), b);
+      fluid.add_point_force(Vector2(m_position[r], m_position[r + 1]), Vector2(m_lambda[r], m_lambda[r + 1]),
+                            m_point_forces);
     }
-    fluid.solve(b, m_x);
+    fluid.solve(m_point_forces, m_x);
+    m_x += m_x0;
     ++m_diag.fluid_solves;
     double worst = 0;
     for (std::size_t i = 0; i < np; ++i)
@@ -554,7 +579,7 @@ class SchurPointCoupling {
   InfluenceCache m_cache;
   CouplingDiagnostics m_diag{};
   Vector m_lambda, m_dlambda, m_rc, m_target, m_u0, m_position;
-  Vector m_x0, m_x;
+  Vector m_x0, m_x, m_point_forces;
   Vector m_v, m_r1, m_y, m_dv;
   Matrix m_s, m_h, m_z;
   // Eigen's LDLT leaves its info flag uninitialised until compute(), so copying a fresh one
@@ -575,6 +600,8 @@ class SchurPointCoupling {
   std::vector<std::array<int, 18>> m_stencil_local;  // index of each stencil slot in m_union
   std::vector<int> m_union, m_union_w;  // distinct slots of the stencils; those W was gathered for
   Matrix m_w;                           // A^-1 among m_union (leading block)
+  Matrix m_w_next;                      // the next W while it is built from the current one
+  std::vector<int> m_old_position;      // per slot of m_union: its index in m_union_w, or -1
   Matrix m_t;                           // W N (leading rows)
   bool m_w_valid = false;
   std::vector<std::array<double, 9>> m_stencil_weight;

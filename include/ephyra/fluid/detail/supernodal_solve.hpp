@@ -129,6 +129,10 @@ class SupernodalLdlt {
     double* xv = x.data();
     for (std::size_t s = 0; s < supernodes; ++s) {
       const auto [c0, w, h, block, below] = panel(s);
+      // A block whose part of x is still zero contributes nothing: with a sparse right-hand side
+      // (a point force, a unit influence column) the forward pass touches only the supernodes
+      // on the elimination-tree paths from its nonzeros to the root.
+      if (std::all_of(xv + c0, xv + c0 + w, [](double v) { return v == 0.0; })) continue;
       const index_type m = w + h;
       auto xs = x.segment(c0, w);
       if (w > 1) Block(block, w, w, Eigen::OuterStride<>(m)).triangularView<Eigen::UnitLower>().solveInPlace(xs);
