@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -24,6 +25,19 @@ inline double parse_number(std::string_view option, const std::string& text) {
   if (used == 0 || used != text.size() || !std::isfinite(value))
     throw InvalidParameter(std::string(option) + " = '" + text + "': must be a number");
   return value;
+}
+
+/// \brief The whole number `text` given for `option`, in [low, high] (by default any int);
+/// throws otherwise.
+inline int parse_integer(std::string_view option, const std::string& text, int low = std::numeric_limits<int>::min(),
+                         int high = std::numeric_limits<int>::max()) {
+  const double value = parse_number(option, text);
+  if (value != std::floor(value) || value < low || value > high) {
+    const bool bounded = low != std::numeric_limits<int>::min() || high != std::numeric_limits<int>::max();
+    throw InvalidParameter(std::string(option) + " = '" + text + "': must be an integer" +
+                           (bounded ? " in [" + std::to_string(low) + ", " + std::to_string(high) + "]" : ""));
+  }
+  return static_cast<int>(value);
 }
 
 /// \brief Walks argv: argument() is the argument as typed (compare flags with it), name() the
@@ -55,6 +69,10 @@ class OptionReader {
   }
   /// \brief The option's value as a number (parse_number).
   double number() { return parse_number(m_name, value()); }
+  /// \brief The option's value as a whole number in [low, high] (parse_integer).
+  int integer(int low = std::numeric_limits<int>::min(), int high = std::numeric_limits<int>::max()) {
+    return parse_integer(m_name, value(), low, high);
+  }
 
  private:
   int m_argc;

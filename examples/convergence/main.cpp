@@ -151,12 +151,8 @@ Options parse_command_line(int argc, char** argv) {
       values = r.value();
       values_given = true;
     } else if (arg == "--output") o.output_directory = r.value();
-    else if (arg == "--cycles") {
-      const double n = r.number();
-      if (n != std::floor(n) || n < 1 || n > 1000)
-        throw InvalidParameter("--cycles = '" + r.value() + "': must be an integer in [1, 1000]");
-      o.cycles = static_cast<int>(n);
-    } else
+    else if (arg == "--cycles") o.cycles = r.integer(1, 1000);
+    else
       throw InvalidParameter("unknown option '" + arg + "' (see --help)");
   }
   if (o.output_directory.empty()) throw InvalidParameter("--output = '': must be a directory name");

@@ -125,11 +125,8 @@ Options parse_command_line(int argc, char** argv) {
     else if (name == "--frequency") p.actuation_frequency = r.number();
     else if (name == "--field-range") p.field_range = r.number();
     else if (name == "--dt") p.time_step = r.number();
-    else if (name == "--elements") {
-      const double e = r.number();
-      if (e != std::floor(e) || !(std::abs(e) < 1e6)) throw InvalidParameter("--elements = '" + r.value() + "': must be an integer");
-      p.beam_elements = static_cast<int>(e);
-    } else if (name == "--fine-size") p.fluid_fine_size = r.number();
+    else if (name == "--elements") p.beam_elements = r.integer();
+    else if (name == "--fine-size") p.fluid_fine_size = r.number();
     else if (name == "--stroke-offset") p.stroke_offset = r.number();
     else if (name == "--relaxation-easing") p.relaxation_easing = r.number();
     else if (name == "--contraction-sharpness") p.contraction_sharpness = r.number();
@@ -158,11 +155,8 @@ Options parse_command_line(int argc, char** argv) {
       else if (f == "blood") p.apply(presets::TableFluid::blood);
       else if (f == "water") p.apply(presets::TableFluid::water);
       else throw InvalidParameter("--fluid = '" + f + "': must be castor-oil, reference, vegetable-oil, blood or water");
-    } else if (name == "--vtk-interval") {
-      const double k = r.number();
-      if (k != std::floor(k) || k < 0 || k > 1e7) throw InvalidParameter("--vtk-interval = '" + r.value() + "': must be an integer >= 0");
-      o.vtk_interval = static_cast<int>(k);
-    } else if (name == "--output") {
+    } else if (name == "--vtk-interval") o.vtk_interval = r.integer(0, 10000000);
+    else if (name == "--output") {
       o.output_directory = r.value();
       if (o.output_directory.empty()) throw InvalidParameter("--output = '': must be a directory name");
     } else

@@ -160,13 +160,6 @@ void print_help() {
       p.section.density, p.lappet_length * 1e3);
 }
 
-int parse_integer(std::string_view option, const std::string& text) {
-  const double value = ephyra::examples::parse_number(option, text);
-  if (!(std::abs(value) < 1e9) || value != std::floor(value))
-    throw InvalidParameter(std::string(option) + " = '" + text + "': must be an integer");
-  return static_cast<int>(value);
-}
-
 /// Reads the command line; throws InvalidParameter on anything it does not understand.
 Parameters parse_command_line(int argc, char** argv) {
   Parameters p;
@@ -185,7 +178,7 @@ Parameters parse_command_line(int argc, char** argv) {
     else if (arg == "--frequency") p.frequency = r.number();
     else if (arg == "--field-range") p.field_range = r.number();
     else if (arg == "--dt") p.time_step = r.number();
-    else if (arg == "--elements") p.elements = parse_integer(arg, r.value());
+    else if (arg == "--elements") p.elements = r.integer();
     else if (arg == "--gamma") p.newmark_gamma = r.number();
     else if (arg == "--beta") p.newmark_beta = r.number();
     else if (arg == "--integrator") p.integrator = r.value();
