@@ -39,12 +39,7 @@ double second_cycle_speed(double range) {
   presets::JellyfishbotParameters p = test::coarse_jellyfishbot();
   p.time_step = 0.25e-3;
   p.field_prefactor = range / p.field_range;
-  auto s = presets::jellyfishbot(p);
-  const std::size_t n = s.steps_per_cycle();
-  s.integrate(n);
-  const double y1 = s.body_position().y();
-  s.integrate(n);
-  return (s.body_position().y() - y1) * p.actuation_frequency;
+  return test::run_second_cycle(p).speed;
 }
 
 }  // namespace

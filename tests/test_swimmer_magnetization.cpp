@@ -49,15 +49,10 @@ Run run(double normal_m0, double tangential_m0, magnetics::NormalSense sense) {
   p.magnetization.tangential.m0 = tangential_m0;
   p.magnetization.normal_sense = sense;
   const auto t0 = std::chrono::steady_clock::now();
-  auto s = presets::jellyfishbot(p);
+  const test::SecondCycle c = test::run_second_cycle(p);
   Run r;
-  r.closest = s.tip_axis_distance();
-  auto track = [&](const auto& sw, double) { r.closest = std::min(r.closest, sw.tip_axis_distance()); };
-  const std::size_t n = s.steps_per_cycle();
-  s.integrate(n, track);
-  const double y1 = s.body_position().y();
-  s.integrate(n, track);
-  r.speed = (s.body_position().y() - y1) * p.actuation_frequency;
+  r.speed = c.speed;
+  r.closest = c.closest;
   r.locked = r.closest < 0.5 * p.thickness;
   std::cout << std::setprecision(4) << "  M_n M0 = " << normal_m0 * 1e-3 << " kA/m, M_t M0 = " << tangential_m0 * 1e-3
             << " kA/m, " << (sense == magnetics::NormalSense::opposite_n ? "opposite_n" : "along_n")

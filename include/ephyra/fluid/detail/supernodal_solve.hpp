@@ -91,8 +91,6 @@ class SupernodalLdlt {
     m_rows.resize(static_cast<std::size_t>(m_row_start.back()));
     m_values.assign(static_cast<std::size_t>(m_value_start.back()), 0.0);
     std::vector<index_type> local(static_cast<std::size_t>(n), -1);
-    m_widest = 0;
-    m_tallest = 0;
     for (std::size_t s = 0; s < supernodes; ++s) {
       const index_type c0 = m_first[s], w = m_first[s + 1] - c0;
       const index_type last = m_first[s + 1] - 1;
@@ -175,10 +173,9 @@ class SupernodalLdlt {
   /// \brief Entries a solve reads: the lower trapezoid of every block, unit diagonal included.
   [[nodiscard]] index_type stored_entries() const {
     index_type total = 0;
-    for (std::size_t s = 0; s + 1 < m_first.size(); ++s) {
-      const index_type w = m_first[s + 1] - m_first[s];
-      const index_type m = m_row_start[s + 1] - m_row_start[s];
-      total += w * m - w * (w - 1) / 2;
+    for (std::size_t s = 0; s < supernodes(); ++s) {
+      const Panel p = panel(s);
+      total += p.width * (p.width + p.height) - p.width * (p.width - 1) / 2;
     }
     return total;
   }
