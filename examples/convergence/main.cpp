@@ -34,8 +34,14 @@
 //   * the study's Newmark (gamma = 1, beta = 1/2) and stroke: first order (any gamma != 1/2 is,
 //     (Hughes, The Finite Element Method, 1987, Sec. 9.1); so is the explicit frame
 //     velocity w = v_n of swimmer/swimmer.hpp): observed order in [0.8, 1.2];
-//   * trapezoidal Newmark (gamma = 1/2, beta = 1/4) with the stroke shifted so B(0) = 0 (the
-//     swimmer starts from a_0 = 0, consistent only with zero load at t = 0): order in [1.8, 2.2].
+//   * trapezoidal Newmark (gamma = 1/2, beta = 1/4) with the stroke shifted so B(0) = 0 and a
+//     start from a_0 = 0, consistent with zero load at t = 0: order in [1.8, 2.2];
+//   * the study's impulsive stroke (B(0) = -10 mT) with trapezoidal Newmark: a_0 = 0 loses an order
+//     (in [0.7, 1.3]); the coupled a_0 of the swimmer (InitialAcceleration::coupled, the default for
+//     an integrator that reads a_n) restores at least second order, for generalized-alpha too,
+//     with an error at dt = 0.2 ms at least 5 times smaller.
+// --integrator runs a study with trapezoidal Newmark or generalized-alpha instead of the paper's
+// Newmark (their coupled a_0 included).
 // Exit 1 if a check fails.
 
 #include <algorithm>
@@ -55,6 +61,7 @@
 #include "ephyra/errors.hpp"
 #include "ephyra/presets.hpp"
 #include "ephyra/swimmer.hpp"
+#include "ephyra/time.hpp"
 #include "../common/command_line.hpp"
 
 namespace {
@@ -95,8 +102,15 @@ presets::JellyfishbotParameters discretised(StudyKind k, double v) {
   return p;
 }
 
+/// The time integrator of a study's runs: the paper's Newmark (gamma = 1, beta = 1/2, first order),
+/// trapezoidal Newmark (gamma = 1/2, beta = 1/4, second order, no high-frequency damping) or
+/// Chung & Hulbert's generalized-alpha (second order, high-frequency spectral radius rho_inf).
+enum class Scheme { newmark, trapezoidal, generalized_alpha };
+
 struct Options {
   std::vector<Study> studies = all_studies();
+  Scheme scheme = Scheme::newmark;
+  double rho_infinity = 0.8;
   int cycles = 3;
   std::filesystem::path output_directory = "convergence_output";
   bool validate_only = false;
@@ -115,6 +129,9 @@ void print_help() {
       "  --values a,b,..  override the chosen study's sequence (needs one --study; sorted coarse\n"
       "                   to fine): beam elements (even), dt in s, grid element size in mm\n"
       "                   (the far field keeps the preset's largest element and growth)\n"
+      "  --integrator I   newmark (the paper's gamma = 1, beta = 1/2) | trapezoidal (gamma = 1/2,\n"
+      "                   beta = 1/4) | generalized-alpha                    default newmark\n"
+      "  --rho-infinity R generalized-alpha's spectral radius at large steps, in [0, 1]  default 0.8\n"
       "  --output DIR     writes DIR/convergence.csv after every run            default ./convergence_output\n"
       "  --validate       fast checks: order solver, the swimmer's dt order (1 for gamma = 1, 2 for\n"
       "                   gamma = 1/2 from a zero field); exit 1 on failure\n"
@@ -152,7 +169,16 @@ Options parse_command_line(int argc, char** argv) {
       values_given = true;
     } else if (arg == "--output") o.output_directory = r.value();
     else if (arg == "--cycles") o.cycles = r.integer(1, 1000);
-    else
+    else if (arg == "--integrator") {
+      const std::string v = r.value();
+      if (v == "newmark") o.scheme = Scheme::newmark;
+      else if (v == "trapezoidal") o.scheme = Scheme::trapezoidal;
+      else if (v == "generalized-alpha") o.scheme = Scheme::generalized_alpha;
+      else throw InvalidParameter("--integrator = '" + v + "': must be newmark, trapezoidal or generalized-alpha");
+    } else if (arg == "--rho-infinity") {
+      o.rho_infinity = r.number();
+      require_in_range("--rho-infinity", o.rho_infinity, 0.0, 1.0);
+    } else
       throw InvalidParameter("unknown option '" + arg + "' (see --help)");
   }
   if (o.output_directory.empty()) throw InvalidParameter("--output = '': must be a directory name");
@@ -264,10 +290,10 @@ double cells_of(const presets::JellyfishbotParameters& p) {
   return static_cast<double>((g.x_lines().size() - 1) * (g.y_lines().size() - 1));
 }
 
-RunResult run_one(const Study& study, double value, int cycles) {
+template <class Integrator>
+RunResult run_with(const presets::JellyfishbotParameters& p, Integrator integrator, double value, int cycles) {
   const auto start = std::chrono::steady_clock::now();
-  const presets::JellyfishbotParameters p = discretised(study.kind, value);
-  auto s = presets::jellyfishbot(p, DomainMode::half);
+  auto s = presets::jellyfishbot(p, std::move(integrator), DomainMode::half);
   RunResult r;
   r.value = value;
   r.unknowns = static_cast<long long>(s.fluid().num_dofs());
@@ -286,6 +312,29 @@ RunResult run_one(const Study& study, double value, int cycles) {
   r.previous_speed = k.size() >= 3 ? k[k.size() - 2].mean_speed : std::nan("");
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+RunResult run_one(const Study& study, double value, const Options& o) {
+  const presets::JellyfishbotParameters p = discretised(study.kind, value);
+  switch (o.scheme) {
+    case Scheme::newmark:
+      return run_with(p, time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}), value, o.cycles);
+    case Scheme::trapezoidal: return run_with(p, time::Newmark(time::NewmarkParameters{0.5, 0.25}), value, o.cycles);
+    case Scheme::generalized_alpha:
+      return run_with(p, time::GeneralizedAlpha(time::GeneralizedAlphaParameters{o.rho_infinity}), value, o.cycles);
+  }
+  throw std::logic_error("convergence: unknown integrator");
+}
+
+std::string scheme_name(const Options& o) {
+  const presets::JellyfishbotParameters d;
+  char b[96];
+  switch (o.scheme) {
+    case Scheme::newmark: std::snprintf(b, sizeof b, "Newmark gamma = %g, beta = %g", d.newmark_gamma, d.newmark_beta); break;
+    case Scheme::trapezoidal: std::snprintf(b, sizeof b, "trapezoidal Newmark gamma = 1/2, beta = 1/4"); break;
+    case Scheme::generalized_alpha: std::snprintf(b, sizeof b, "generalized-alpha rho_inf = %g", o.rho_infinity); break;
+  }
+  return b;
 }
 
 // ---- output ------------------------------------------------------------------------------
@@ -392,9 +441,9 @@ int run(const Options& o) {
   const presets::JellyfishbotParameters d;
   std::printf("# Convergence of the jellyfishbot's steady speed (Pramanik et al. 2023, Sec. II G, Fig. 3)\n\n");
   std::printf("reference case at the preset defaults: E = %g Pa, L = %g mm, h = %g mm, mu = %g Pa s, f_m = %g Hz, "
-              "field range %g mT, half domain %g x %g mm, Newmark gamma = %g beta = %g\n",
+              "field range %g mT, half domain %g x %g mm, %s\n",
               d.youngs_modulus, d.swimmer_length * 1e3, d.thickness * 1e3, d.fluid_viscosity, d.actuation_frequency,
-              d.field_range * 1e3, 0.5 * d.domain_width * 1e3, d.domain_height * 1e3, d.newmark_gamma, d.newmark_beta);
+              d.field_range * 1e3, 0.5 * d.domain_width * 1e3, d.domain_height * 1e3, scheme_name(o).c_str());
   if (std::any_of(o.studies.begin(), o.studies.end(), [](const Study& s) { return s.kind == StudyKind::grid; }))
     std::printf("grid study: the refinement box refines; far field kept (largest element %g mm, growth %g)\n",
                 d.fluid_coarse_size * 1e3, d.fluid_growth);
@@ -423,7 +472,7 @@ int run(const Options& o) {
       std::fprintf(stderr, "\n");
       RunResult r;
       try {
-        r = run_one(s, v, o.cycles);
+        r = run_one(s, v, o);
       } catch (...) {  // keep what this study has so far on screen (the CSV has it already)
         if (!results.back().runs.empty()) print_table(results.back(), o.cycles);
         throw;
@@ -480,41 +529,66 @@ int validate() {
   p.coupling.tolerance = 1e-11;  // Newton error far below the dt differences (~1e-3 relative)
   p.coupling.stagnation_tolerance = 1e-10;
   const std::array<double, 3> dts{2e-4, 1e-4, 5e-5};
-  const auto dt_order = [&](const presets::JellyfishbotParameters& q, double t_end, double lo, double hi,
-                            const std::string& what) {
+  // body y(t_end) at the three dt's with `integrator`, and its observed order checked in [lo, hi]
+  const auto dt_order = [&](const presets::JellyfishbotParameters& q, const auto& integrator, const char* scheme,
+                            double t_end, double lo, double hi, const std::string& what) {
     std::array<double, 3> y{};
+    bool coupled = false;
     for (std::size_t k = 0; k < dts.size(); ++k) {
       presets::JellyfishbotParameters r = q;
       r.time_step = dts[k];
-      auto s = presets::jellyfishbot(r, DomainMode::half);
+      auto s = presets::jellyfishbot(r, integrator, DomainMode::half);
+      coupled = s.started_coupled();
       s.integrate_until(t_end);
       y[k] = s.body_position().y();
     }
     const ObservedOrder o = observed_order(dts[0], dts[1], dts[2], y[0], y[1], y[2]);
-    std::printf("validate: Newmark gamma = %g, beta = %g, %s, B(0) = %g mT; body y(t = %g T) at dt = %g, %g, %g s:\n"
+    std::printf("validate: %s, %s, B(0) = %g mT, a_0 %s; body y(t = %g T) at dt = %g, %g, %g s:\n"
                 "  %.9g, %.9g, %.9g um; observed order p = %.3f\n",
-                q.newmark_gamma, q.newmark_beta, what.c_str(), magnetics::JellyfishStroke(q.stroke()).amplitude(0) * 1e3,
-                t_end * q.actuation_frequency, dts[0], dts[1], dts[2],
+                scheme, what.c_str(), magnetics::JellyfishStroke(q.stroke()).amplitude(0) * 1e3,
+                coupled ? "of the coupled problem" : "= 0", t_end * q.actuation_frequency, dts[0], dts[1], dts[2],
                 y[0] * 1e6, y[1] * 1e6, y[2] * 1e6, o.found ? o.order : std::nan(""));
     check(std::abs(y[2]) > 10 * std::abs(y[1] - y[2]), "the body moves (|y| > 10 x the change between the finest dt's)");
     char range[96];
     std::snprintf(range, sizeof range, "observed order in [%g, %g]", lo, hi);
     check(o.found && o.order >= lo && o.order <= hi, range);
+    return std::abs(y[0] - y[2]);  // the largest dt's error against the finest
   };
   std::printf("validate: jellyfishbot with %d beam elements, fluid elements %g mm at the swimmer, f_m = %g Hz\n",
               p.beam_elements, p.fluid_fine_size * 1e3, p.actuation_frequency);
+  const time::Newmark paper(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta});
+  const time::Newmark trapezoidal(time::NewmarkParameters{0.5, 0.25});
+  const time::GeneralizedAlpha alpha(time::GeneralizedAlphaParameters{0.8});
   // (a) the study's integrator: gamma = 1 is first order (any gamma != 1/2: Hughes 1987, Sec. 9.1), and
   //     so is the frame velocity w = v_n (swimmer.hpp). The field starts at B(0) = -range/2, an
-  //     impulsive start; a_0 = 0 does not enter a gamma = 1 step.
-  dt_order(p, 0.2 / p.actuation_frequency, 0.8, 1.2, "impulsive start");
-  // (b) trapezoidal Newmark gamma = 1/2, beta = 1/4 is second order, but the swimmer starts with
-  //     a_0 = 0 (swimmer.hpp), consistent only when the load at t = 0 vanishes: shift the stroke
-  //     so that B(0) = 0. (With the study's B(0) != 0 the inconsistent a_0 costs one order.)
+  //     impulsive start; a_0 enters no gamma = 1, beta = 1/2 step, so the start is a_0 = 0 either way.
+  dt_order(p, paper, "Newmark gamma = 1, beta = 1/2", 0.2 / p.actuation_frequency, 0.8, 1.2, "impulsive start");
+  // (b) trapezoidal Newmark gamma = 1/2, beta = 1/4 is second order. With the stroke shifted so that
+  //     B(0) = 0 the load at t = 0 vanishes and a_0 = 0 is consistent.
   presets::JellyfishbotParameters q = p;
-  q.newmark_gamma = 0.5;
-  q.newmark_beta = 0.25;
   q.stroke_offset = 0.5 * q.field_range;
-  dt_order(q, 0.1 / q.actuation_frequency, 1.8, 2.2, "stroke shifted up (consistent a_0 = 0)");
+  q.initial_acceleration = InitialAcceleration::zero;
+  dt_order(q, trapezoidal, "trapezoidal Newmark", 0.1 / q.actuation_frequency, 1.8, 2.2,
+           "stroke shifted up (B(0) = 0)");
+  // (c) the impulsive start (B(0) != 0) with a_0 = 0 is inconsistent: one order is lost. The
+  //     coupled a_0 (swimmer.hpp, InitialAcceleration::coupled, the default for an integrator that
+  //     reads a_n) gives it back, for trapezoidal Newmark and generalized-alpha alike: over this
+  //     ladder the error falls at least at second order, and at dt = 0.2 ms it is at least 5 times
+  //     smaller than a_0 = 0's (against the finest run of each). Below dt ~ 25 us (the grid's
+  //     viscous time h^2 / (4 nu)) the impulsive start's stiff viscous modes, which neither integrator
+  //     resolves at these steps, take over and the observed order falls again (1.2 at 12.5 us); a
+  //     start from B(0) = 0, as in (b), excites them too little to show.
+  presets::JellyfishbotParameters z = p;
+  z.initial_acceleration = InitialAcceleration::zero;
+  const double inconsistent = dt_order(z, trapezoidal, "trapezoidal Newmark", 0.1 / p.actuation_frequency, 0.7, 1.3,
+                                       "impulsive start");
+  for (const double error : {dt_order(p, trapezoidal, "trapezoidal Newmark", 0.1 / p.actuation_frequency, 1.8, 5.0,
+                                      "impulsive start"),
+                             dt_order(p, alpha, "generalized-alpha rho_inf = 0.8", 0.1 / p.actuation_frequency, 1.8,
+                                      5.0, "impulsive start")}) {
+    std::printf("validate: error at dt = %g s, coupled a_0 / a_0 = 0: %.4f\n", dts[0], error / inconsistent);
+    check(error * 5 <= inconsistent, "the coupled a_0's error at the largest dt is at least 5 times smaller");
+  }
   std::printf("validate: %s\n", failures == 0 ? "all checks passed" : "FAILED");
   return failures == 0 ? 0 : 1;
 }

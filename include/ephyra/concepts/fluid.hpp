@@ -43,6 +43,16 @@ concept fluid_model = std::move_constructible<F> &&
   { cfluid.interpolate_velocity(point) } -> std::convertible_to<Vector2>;
 };
 
+/// \brief A fluid whose state can be set to an initial level: its velocity dofs and their rate
+/// du/dt. Swimmer's consistent start (InitialAcceleration::coupled) reads the rate of a short
+/// first step and sets it as the initial rate.
+template <class F>
+concept initial_state_fluid = fluid_model<F> && requires(F& fluid, const F& cfluid, double t, const Vector& u) {
+  { cfluid.velocity() } -> std::convertible_to<const Vector&>;
+  { cfluid.velocity_rate() } -> std::convertible_to<const Vector&>;
+  fluid.set_initial_state(t, u, u);  // (t0, u0, du/dt at t0)
+};
+
 /// \brief The node lines of a rectangular tensor grid (the grid's own frame).
 template <class G>
 concept tensor_grid = requires(const G& grid) {

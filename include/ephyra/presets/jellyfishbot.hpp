@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ephyra/beam/corotational.hpp"
+#include "ephyra/concepts/integrator.hpp"
 #include "ephyra/base/beam_section.hpp"
 #include "ephyra/coupling/point_coupling.hpp"
 #include "ephyra/errors.hpp"
@@ -187,6 +188,9 @@ struct JellyfishbotParameters {
   double refine_above = 1.0e-3;        ///< box reaches this far above the swimmer (m; whole fine elements, at most to the top)
   // ---- coupling ----
   coupling::CouplingOptions coupling{};
+  /// a_0 of the first step (SwimmerOptions::initial_acceleration): the coupled problem's for an
+  /// integrator that reads it (not the paper's Newmark).
+  InitialAcceleration initial_acceleration = InitialAcceleration::automatic;
 
   /// The largest fluid grid validate() lets through: about 2 million velocity unknowns, whose
   /// LDL^T factor already takes some 10 GB.
@@ -207,6 +211,7 @@ struct JellyfishbotParameters {
     o.time_step = time_step;
     o.frame = domain == DomainTreatment::lab_channel ? FrameMotion::lab_fixed : FrameMotion::with_body;
     o.contact = contact;
+    o.initial_acceleration = initial_acceleration;
     return o;
   }
   /// \brief The fluid's density and viscosity (the Navier-Stokes or Stokes fluid's parameters).
@@ -318,9 +323,14 @@ inline void make_coarse(JellyfishbotParameters& p) {
   p.fluid_growth = 1.3;
 }
 
-/// \brief The swimmer type presets::jellyfishbot builds.
-using JellyfishbotSwimmer = Swimmer<beam::CorotationalBeam, fluid::TaylorHoodFluid, coupling::LagrangeMultiplierCoupling,
-                                    time::Newmark, magnetics::JellyfishStroke, magnetics::TrigonometricMagnetization>;
+/// \brief The swimmer type presets::jellyfishbot builds with another time integrator (a
+/// concepts::integrator_model such as time::GeneralizedAlpha).
+template <class Integrator>
+using JellyfishbotSwimmerWith = Swimmer<beam::CorotationalBeam, fluid::TaylorHoodFluid, coupling::LagrangeMultiplierCoupling,
+                                        Integrator, magnetics::JellyfishStroke, magnetics::TrigonometricMagnetization>;
+
+/// \brief The swimmer type presets::jellyfishbot builds: the paper's Newmark integrator.
+using JellyfishbotSwimmer = JellyfishbotSwimmerWith<time::Newmark>;
 
 /// \brief The node lines of the jellyfishbot's grid, in the frame of the swimmer's centre at
 /// rest: x >= 0 for the half domain, mirrored exactly (x -> -x) for the full one; y from
@@ -384,16 +394,22 @@ using JellyfishbotSwimmer = Swimmer<beam::CorotationalBeam, fluid::TaylorHoodFlu
 /// \brief The ready jellyfishbot: corotational beam, Navier-Stokes Taylor-Hood fluid,
 /// Lagrange-multiplier coupling, Newmark (gamma, beta), the jellyfish stroke (shape calibrated
 /// on the reference case, see the file comment) and the Eq. 8-9 magnetization. Half domain by default.
-[[nodiscard]] inline JellyfishbotSwimmer jellyfishbot(const JellyfishbotParameters& p = {},
-                                                      DomainMode mode = DomainMode::half) {
+/// The integrator given replaces Newmark (p.newmark_gamma and p.newmark_beta are then unused).
+template <concepts::integrator_model Integrator>
+[[nodiscard]] JellyfishbotSwimmerWith<Integrator> jellyfishbot(const JellyfishbotParameters& p, Integrator integrator,
+                                                               DomainMode mode = DomainMode::half) {
   p.validate();
   const fluid::TaylorHoodParameters fp = p.fluid_parameters();
-  return JellyfishbotSwimmer(p.swimmer_options(mode),
-                             fluid::TaylorHoodFluid(jellyfishbot_grid(p, mode), jellyfishbot_boundaries(p, mode), fp),
-                             coupling::LagrangeMultiplierCoupling(p.coupling),
-                             time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}),
-                             magnetics::JellyfishStroke(p.stroke()),
-                             magnetics::TrigonometricMagnetization(p.magnetization));
+  return JellyfishbotSwimmerWith<Integrator>(
+      p.swimmer_options(mode), fluid::TaylorHoodFluid(jellyfishbot_grid(p, mode), jellyfishbot_boundaries(p, mode), fp),
+      coupling::LagrangeMultiplierCoupling(p.coupling), std::move(integrator), magnetics::JellyfishStroke(p.stroke()),
+      magnetics::TrigonometricMagnetization(p.magnetization));
+}
+
+/// \brief The ready jellyfishbot with the paper's integrator, Newmark (p.newmark_gamma, p.newmark_beta).
+[[nodiscard]] inline JellyfishbotSwimmer jellyfishbot(const JellyfishbotParameters& p = {},
+                                                      DomainMode mode = DomainMode::half) {
+  return jellyfishbot(p, time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}), mode);
 }
 
 }  // namespace ephyra::presets

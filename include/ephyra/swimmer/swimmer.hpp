@@ -74,6 +74,7 @@
 #include "ephyra/magnetics/body_couple.hpp"
 #include "ephyra/magnetics/field.hpp"
 #include "ephyra/magnetics/magnetization.hpp"
+#include "ephyra/time/newmark.hpp"
 #include "ephyra/types.hpp"
 
 namespace ephyra {
@@ -85,6 +86,24 @@ enum class DomainMode { half, full };
 /// sides travel with the swimmer), or not at all (a channel at rest in the lab that the swimmer
 /// swims through).
 enum class FrameMotion { with_body, lab_fixed };
+
+/// \brief Where the first step's a_0 comes from (the beam's acceleration and the fluid's du/dt
+/// at t0; the swimmer starts at rest).
+enum class InitialAcceleration {
+  /// `coupled` when the integrator's step reads a_n (trapezoidal Newmark, generalized-alpha) and
+  /// the slots can be set to an initial level, otherwise `zero`. The paper's Newmark (gamma = 1,
+  /// beta = 1/2) reads no a_n: its run is the same either way.
+  automatic,
+  /// a_0 = 0: consistent only when the load at t0 vanishes (a field with B0(t0) = 0); otherwise a
+  /// second-order integrator runs at first order from t0.
+  zero,
+  /// a_0 of the coupled problem at t0, added mass of the fluid included: the accelerations at the
+  /// end of one first-order (Newmark gamma = 1, beta = 1/2) step of dt / 1000 from the initial
+  /// level, which differ from a_0 by O(dt / 1000); then the state goes back to the initial level.
+  /// It costs one more factorisation of the fluid's step operator. Needs checkpointable slots
+  /// (concepts::checkpointable) and a concepts::initial_state_fluid.
+  coupled
+};
 
 /// \brief Lappet closure and wall contact (beam/contact.hpp): the lappets may close on each other
 /// and meet a wall; a smoothed penalty holds them apart instead of letting the run crash.
@@ -131,6 +150,7 @@ struct SwimmerOptions {
   /// off half an element beyond that distance.
   int wall_clearance_elements = 2;
   FrameMotion frame = FrameMotion::with_body;
+  InitialAcceleration initial_acceleration = InitialAcceleration::automatic;
   ContactOptions contact{};
 
   void validate() const {
@@ -337,10 +357,15 @@ class Swimmer {
     m_beam.set_distributed_couple(detail::SwimmerMagneticCouple<Field, Magnetization>{
         m_field, m_magnetization, std::move(left), m_options.section.area(), m_options.lappet_length, full});
     m_beam.set_time(m_options.start_time);
-    // The initial acceleration is left zero: with the paper's Newmark (gamma = 1, beta = 1/2)
-    // a_0 enters neither v_1 nor d_1; a vacuum value M^-1 (f_ext - f_int) would ignore the fluid.
+    // a_0 = 0 unless the start is coupled (InitialAcceleration): with the paper's Newmark (gamma = 1,
+    // beta = 1/2) a_0 enters neither v_1 nor d_1; a vacuum value M^-1 (f_ext - f_int) would ignore
+    // the fluid's added mass.
+    if (starts_coupled()) set_coupled_initial_acceleration();
     m_fluid.setup(m_integrator, m_options.time_step);
   }
+
+  /// \brief Whether the first step started from the coupled a_0 (InitialAcceleration) rather than 0.
+  [[nodiscard]] bool started_coupled() const { return m_started_coupled; }
 
   // ---- the time loop ---------------------------------------------------------------------
 
@@ -564,6 +589,67 @@ class Swimmer {
   [[nodiscard]] Fluid& fluid() { return m_fluid; }
 
  private:
+  // ---- the start: a_0 (InitialAcceleration) ------------------------------------------------
+
+  static constexpr bool can_start_coupled = concepts::checkpointable<structure_type> &&
+                                            concepts::checkpointable<Fluid> && concepts::checkpointable<Coupler> &&
+                                            concepts::initial_state_fluid<Fluid>;
+
+  // Whether a_n enters a step of the integrator, for the beam or the fluid: probed with a unit a_n
+  // at rest, through the predictors (d_hat, a_hat) and the inertia level w_m a_{n+1} + (1 - w_m) a_n.
+  [[nodiscard]] bool integrator_reads_acceleration() const {
+    const time::VelocityFormWeights w = m_integrator.weights(m_options.time_step);
+    const Vector zero = Vector::Zero(1), one = Vector::Ones(1);
+    Vector d_hat(1), a_hat(1), rate_hat(1);
+    m_integrator.predict_second_order(w, zero, zero, one, d_hat, a_hat);
+    m_integrator.predict_first_order(w, zero, one, rate_hat);
+    const double beam_inertia = w.w_m * a_hat(0) + (1.0 - w.w_m);
+    const double fluid_inertia = w.w_m * rate_hat(0) + (1.0 - w.w_m);
+    return d_hat(0) != 0.0 || beam_inertia != 0.0 || fluid_inertia != 0.0;
+  }
+
+  [[nodiscard]] bool starts_coupled() const {
+    switch (m_options.initial_acceleration) {
+      case InitialAcceleration::zero: return false;
+      case InitialAcceleration::automatic: return can_start_coupled && integrator_reads_acceleration();
+      case InitialAcceleration::coupled:
+        if (!can_start_coupled)
+          throw InvalidParameter(
+              "swimmer.initial_acceleration = coupled: needs beam, fluid and coupler that are concepts::checkpointable "
+              "and a fluid that is a concepts::initial_state_fluid (use zero or automatic with these slots)");
+        return true;
+    }
+    return false;
+  }
+
+  // The coupled a_0 (InitialAcceleration::coupled): one Newmark (1, 1/2) step of dt0 = dt / 1000 from
+  // the initial level ends with a(dt0) = a_0 + O(dt0), for the beam and the fluid alike, and reads
+  // no a_0 itself; the state then goes back to the initial level with these rates.
+  void set_coupled_initial_acceleration() {
+    if constexpr (can_start_coupled) {
+      std::stringstream initial;
+      {
+        io::StateWriter w(initial);
+        m_beam.write_state(w);
+        m_fluid.write_state(w);
+        m_coupler.write_state(w);
+      }
+      const double dt0 = 1e-3 * m_options.time_step;
+      const time::Newmark first_order(time::NewmarkParameters{1.0, 0.5});
+      m_fluid.setup(first_order, dt0);
+      m_coupler.step(m_fluid, m_beam, first_order, m_points, time(), dt0);
+      const Vector beam_rate = m_beam.acceleration();
+      const Vector fluid_rate = m_fluid.velocity_rate();
+      io::StateReader r(initial);
+      m_beam.read_state(r);
+      m_fluid.read_state(r);
+      m_coupler.read_state(r);
+      m_beam.set_acceleration(beam_rate);
+      m_fluid.set_initial_state(m_fluid.time(), Vector(m_fluid.velocity()), fluid_rate);
+      m_started_coupled = true;
+    }
+  }
+
   void write_configuration(io::StateWriter& w) const {
     w.write("swimmer.time_step", m_options.time_step);
     w.write("swimmer.start_time", m_options.start_time);
@@ -837,6 +923,7 @@ class Swimmer {
   beam::ContactReport m_contact{};
   std::size_t m_closures = 0;
   double m_closed_duration = 0.0;
+  bool m_started_coupled = false;
 };
 
 }  // namespace ephyra
