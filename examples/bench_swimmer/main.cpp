@@ -338,6 +338,83 @@ int run(long steps_requested, long cycles, long naive_steps, double fine_size) {
   return EXIT_SUCCESS;
 }
 
+// ---- the accuracy-cost table: the preset's profiles, each run for whole cycles -----------------
+
+struct ProfileRow {
+  const char* name;
+  presets::JellyfishbotParameters parameters;
+};
+
+struct ProfileResult {
+  double speed = 0;  // c over the last cycle (m/s)
+  long long unknowns = 0;
+  std::size_t steps = 0;
+  double full_solves_per_step = 0;  // full forward passes (one per split solve) + whole solves (columns)
+  double cpu = 0, wall = 0;         // s: set-up included
+};
+
+template <class Integrator>
+ProfileResult run_profile(const presets::JellyfishbotParameters& p, Integrator integrator, long cycles) {
+  ProfileResult r;
+  const double c0 = cpu_seconds();
+  const auto w0 = std::chrono::steady_clock::now();
+  auto s = presets::jellyfishbot(p, std::move(integrator));
+  s.fluid().reset_solve_counters();
+  const std::size_t per_cycle = s.steps_per_cycle();
+  s.integrate(static_cast<std::size_t>(cycles - 1) * per_cycle);
+  const double y0 = s.body_position().y();
+  s.integrate(per_cycle);
+  r.speed = (s.body_position().y() - y0) * p.actuation_frequency;
+  r.cpu = cpu_seconds() - c0;
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  r.unknowns = static_cast<long long>(s.fluid().num_dofs());
+  r.steps = s.step_count();
+  const fluid::SolveCounters& c = s.fluid().factor().counters();
+  r.full_solves_per_step = static_cast<double>(c.forward.count + c.whole.count) / static_cast<double>(r.steps);
+  return r;
+}
+
+// Each profile of presets/jellyfishbot.hpp for `cycles` cycles (10 by default: 2 s simulated at
+// 5 Hz, the targets' unit): c over the last cycle against `reference` (m/s; 0: the paper row's),
+// full back-solves per step, processor and wall time.
+int accuracy_table(long cycles, double reference) {
+  presets::JellyfishbotParameters paper, fast, coarse;
+  presets::make_paper(paper);
+  presets::make_fast(fast);
+  presets::make_coarse(coarse);
+  const std::vector<ProfileRow> rows = {{"paper", paper}, {"fast", fast}, {"coarse", coarse}};
+  std::vector<ProfileResult> results;
+  std::cout << "accuracy-cost table: " << cycles << " cycles per profile (" << cycles / paper.actuation_frequency
+            << " s simulated), c over the last cycle\n";
+  for (const ProfileRow& row : rows) {
+    std::cerr << "[profile " << row.name << "] " << row.parameters.beam_elements << " beam elements, dt = "
+              << row.parameters.time_step * 1e3 << " ms, " << row.parameters.fluid_fine_size * 1e3 << " mm fluid elements, "
+              << presets::integrator_name(row.parameters) << "\n";
+    results.push_back(presets::with_integrator(row.parameters, [&](auto integrator) {
+      return run_profile(row.parameters, std::move(integrator), cycles);
+    }));
+    std::cerr << "[profile " << row.name << "] c = " << results.back().speed * 1e3 << " mm/s, " << results.back().cpu
+              << " s processor time\n";
+  }
+  const double c_ref = reference > 0 ? reference : results.front().speed;
+  std::cout << "\n| profile | beam elements | dt (ms) | fluid element (mm) | fluid unknowns | integrator | c (mm/s) | error vs "
+            << (reference > 0 ? "reference" : "paper") << " | full back-solves per step | processor s | wall s | "
+            << "simulated / wall |\n|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ProfileRow& row = rows[i];
+    const ProfileResult& r = results[i];
+    std::cout << std::setprecision(4) << "| " << row.name << " | " << row.parameters.beam_elements << " | "
+              << row.parameters.time_step * 1e3 << " | " << row.parameters.fluid_fine_size * 1e3 << " | " << r.unknowns
+              << " | " << presets::integrator_name(row.parameters) << " | " << r.speed * 1e3 << " | " << std::showpos
+              << std::setprecision(2) << 100 * (r.speed - c_ref) / c_ref << " %" << std::noshowpos << " | "
+              << r.full_solves_per_step << " | " << std::setprecision(1) << r.cpu << " | " << r.wall << " | "
+              << std::setprecision(3) << static_cast<double>(cycles) / paper.actuation_frequency / r.wall << " |\n";
+  }
+  if (reference > 0) std::cout << "reference c = " << reference * 1e3 << " mm/s (--reference-speed)\n";
+  std::cout << "targets, 10 cycles on one core: paper <= 60 s, fast <= 10 s within 1 %, real time (simulated / wall >= 1)\n";
+  return EXIT_SUCCESS;
+}
+
 void print_help() {
   std::cout << "bench_swimmer: cost of the reference jellyfishbot (100 beam elements, dt = 0.1 ms, half domain)\n"
                "  --steps N        coupled steps to time instead of whole cycles (the rest of 10 cycles is projected)\n"
@@ -345,6 +422,9 @@ void print_help() {
                "  --naive-steps M  steps of the naive monolithic refactorisation to time (default 10; 0: skip)\n"
                "  --fine-size H    fluid element size at the swimmer in micrometres (default: the preset's)\n"
                "  --validate       coarse smoke run: solve counts, constraint residual, naive == Schur\n"
+               "  --table          the accuracy-cost table of the preset's profiles (paper, fast, coarse), --cycles\n"
+               "                   each (default 10 here)\n"
+               "  --reference-speed C  the table's errors against c = C mm/s (e.g. an extrapolated value)\n"
                "  --help           this text\n";
 }
 
@@ -361,6 +441,8 @@ long parse(const char* name, const char* value) {
 int main(int argc, char** argv) {
   try {
     long steps = 0, cycles = 1, naive = 10, fine_um = 0;
+    bool table = false, cycles_given = false;
+    double reference = 0;
     for (int i = 1; i < argc; ++i) {
       if (!std::strcmp(argv[i], "--help")) {
         print_help();
@@ -373,6 +455,16 @@ int main(int argc, char** argv) {
       } else if (!std::strcmp(argv[i], "--cycles")) {
         cycles = parse("--cycles", i + 1 < argc ? argv[++i] : nullptr);
         steps = 0;
+        cycles_given = true;
+      } else if (!std::strcmp(argv[i], "--table")) {
+        table = true;
+      } else if (!std::strcmp(argv[i], "--reference-speed")) {
+        const char* v = i + 1 < argc ? argv[++i] : nullptr;
+        char* end = nullptr;
+        reference = v ? std::strtod(v, &end) * 1e-3 : -1;
+        if (!v || *end != '\0' || !(reference > 0))
+          throw InvalidParameter(std::string("bench_swimmer --reference-speed = ") + (v ? v : "(missing)") +
+                                 ": must be a speed > 0 in mm/s");
       } else if (!std::strcmp(argv[i], "--fine-size")) {
         fine_um = parse("--fine-size", i + 1 < argc ? argv[++i] : nullptr);
         if (fine_um < 5 || fine_um > 500)
@@ -384,6 +476,10 @@ int main(int argc, char** argv) {
         print_help();
         return EXIT_FAILURE;
       }
+    }
+    if (table) {
+      if (cycles < 1) throw InvalidParameter("bench_swimmer --table --cycles = 0: must be >= 1");
+      return accuracy_table(cycles_given ? cycles : 10, reference);
     }
     if (steps < 1 && cycles < 1) throw InvalidParameter("bench_swimmer --steps / --cycles = 0: must be >= 1");
     return run(steps, cycles, naive, 1e-6 * static_cast<double>(fine_um));

@@ -63,6 +63,7 @@
 #include "ephyra/swimmer.hpp"
 #include "ephyra/time.hpp"
 #include "../common/command_line.hpp"
+#include "../common/integrator_choice.hpp"
 
 namespace {
 
@@ -88,8 +89,8 @@ std::vector<Study> all_studies() {
 double mesh_size(StudyKind k, double v) { return k == StudyKind::beam ? 1.0 / v : v; }
 
 /// The reference case at the preset defaults with one discretisation knob set to `v`.
-presets::JellyfishbotParameters discretised(StudyKind k, double v) {
-  presets::JellyfishbotParameters p;
+presets::JellyfishbotParameters discretised(StudyKind k, double v, const presets::JellyfishbotParameters& base = {}) {
+  presets::JellyfishbotParameters p = base;
   switch (k) {
     case StudyKind::beam: p.beam_elements = static_cast<int>(std::lround(v)); break;
     case StudyKind::dt: p.time_step = v; break;
@@ -102,15 +103,9 @@ presets::JellyfishbotParameters discretised(StudyKind k, double v) {
   return p;
 }
 
-/// The time integrator of a study's runs: the paper's Newmark (gamma = 1, beta = 1/2, first order),
-/// trapezoidal Newmark (gamma = 1/2, beta = 1/4, second order, no high-frequency damping) or
-/// Chung & Hulbert's generalized-alpha (second order, high-frequency spectral radius rho_inf).
-enum class Scheme { newmark, trapezoidal, generalized_alpha };
-
 struct Options {
   std::vector<Study> studies = all_studies();
-  Scheme scheme = Scheme::newmark;
-  double rho_infinity = 0.8;
+  presets::JellyfishbotParameters base{};  // what a study holds: the preset's defaults, --dt, --integrator
   int cycles = 3;
   std::filesystem::path output_directory = "convergence_output";
   bool validate_only = false;
@@ -132,6 +127,7 @@ void print_help() {
       "  --integrator I   newmark (the paper's gamma = 1, beta = 1/2) | trapezoidal (gamma = 1/2,\n"
       "                   beta = 1/4) | generalized-alpha                    default newmark\n"
       "  --rho-infinity R generalized-alpha's spectral radius at large steps, in [0, 1]  default 0.8\n"
+      "  --dt S           the time step the beam and grid studies hold (s)     default the preset's\n"
       "  --output DIR     writes DIR/convergence.csv after every run            default ./convergence_output\n"
       "  --validate       fast checks: order solver, the swimmer's dt order (1 for gamma = 1, 2 for\n"
       "                   gamma = 1/2 from a zero field); exit 1 on failure\n"
@@ -169,15 +165,13 @@ Options parse_command_line(int argc, char** argv) {
       values_given = true;
     } else if (arg == "--output") o.output_directory = r.value();
     else if (arg == "--cycles") o.cycles = r.integer(1, 1000);
-    else if (arg == "--integrator") {
-      const std::string v = r.value();
-      if (v == "newmark") o.scheme = Scheme::newmark;
-      else if (v == "trapezoidal") o.scheme = Scheme::trapezoidal;
-      else if (v == "generalized-alpha") o.scheme = Scheme::generalized_alpha;
-      else throw InvalidParameter("--integrator = '" + v + "': must be newmark, trapezoidal or generalized-alpha");
+    else if (arg == "--integrator") examples::apply_integrator_option(o.base, "--integrator", r.value());
+    else if (arg == "--dt") {
+      o.base.time_step = r.number();
+      require_in_open_closed("--dt", o.base.time_step, 0.0, 0.1 / o.base.actuation_frequency, "s");
     } else if (arg == "--rho-infinity") {
-      o.rho_infinity = r.number();
-      require_in_range("--rho-infinity", o.rho_infinity, 0.0, 1.0);
+      o.base.rho_infinity = r.number();
+      require_in_range("--rho-infinity", o.base.rho_infinity, 0.0, 1.0);
     } else
       throw InvalidParameter("unknown option '" + arg + "' (see --help)");
   }
@@ -210,7 +204,7 @@ Options parse_command_line(int argc, char** argv) {
     s.values.erase(std::unique(s.values.begin(), s.values.end()), s.values.end());
   }
   for (const Study& s : o.studies)
-    for (double v : s.values) (void)discretised(s.kind, v);  // bad values fail now, by name
+    for (double v : s.values) (void)discretised(s.kind, v, o.base);  // bad values fail now, by name
   return o;
 }
 
@@ -315,26 +309,10 @@ RunResult run_with(const presets::JellyfishbotParameters& p, Integrator integrat
 }
 
 RunResult run_one(const Study& study, double value, const Options& o) {
-  const presets::JellyfishbotParameters p = discretised(study.kind, value);
-  switch (o.scheme) {
-    case Scheme::newmark:
-      return run_with(p, time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}), value, o.cycles);
-    case Scheme::trapezoidal: return run_with(p, time::Newmark(time::NewmarkParameters{0.5, 0.25}), value, o.cycles);
-    case Scheme::generalized_alpha:
-      return run_with(p, time::GeneralizedAlpha(time::GeneralizedAlphaParameters{o.rho_infinity}), value, o.cycles);
-  }
-  throw std::logic_error("convergence: unknown integrator");
-}
-
-std::string scheme_name(const Options& o) {
-  const presets::JellyfishbotParameters d;
-  char b[96];
-  switch (o.scheme) {
-    case Scheme::newmark: std::snprintf(b, sizeof b, "Newmark gamma = %g, beta = %g", d.newmark_gamma, d.newmark_beta); break;
-    case Scheme::trapezoidal: std::snprintf(b, sizeof b, "trapezoidal Newmark gamma = 1/2, beta = 1/4"); break;
-    case Scheme::generalized_alpha: std::snprintf(b, sizeof b, "generalized-alpha rho_inf = %g", o.rho_infinity); break;
-  }
-  return b;
+  const presets::JellyfishbotParameters p = discretised(study.kind, value, o.base);
+  return presets::with_integrator(p, [&](auto integrator) {
+    return run_with(p, std::move(integrator), value, o.cycles);
+  });
 }
 
 // ---- output ------------------------------------------------------------------------------
@@ -377,10 +355,9 @@ std::string format_value(StudyKind k, double v) {
   return b;
 }
 
-void print_table(const StudyResult& sr, int cycles) {
+void print_table(const StudyResult& sr, int cycles, const presets::JellyfishbotParameters& d) {
   const Study& st = *sr.study;
   const auto& runs = sr.runs;
-  const presets::JellyfishbotParameters d;
   char held[160];
   if (st.kind == StudyKind::beam)
     std::snprintf(held, sizeof held, "dt = %g s, fluid elements %g mm at the swimmer", d.time_step, d.fluid_fine_size * 1e3);
@@ -389,7 +366,7 @@ void print_table(const StudyResult& sr, int cycles) {
                   d.fluid_fine_size * 1e3);
   else
     std::snprintf(held, sizeof held, "%d beam elements, dt = %g s", d.beam_elements, d.time_step);
-  std::printf("\n## %s: %d cycle(s), c over the last; held at the defaults: %s\n\n", st.quantity, cycles, held);
+  std::printf("\n## %s: %d cycle(s), c over the last; held: %s\n\n", st.quantity, cycles, held);
   std::printf("| %s | fluid unknowns | c (mm/s) | C = c/2.07 | change vs next finer | wall s | last vs previous cycle |\n",
               st.quantity);
   std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -443,7 +420,7 @@ int run(const Options& o) {
   std::printf("reference case at the preset defaults: E = %g Pa, L = %g mm, h = %g mm, mu = %g Pa s, f_m = %g Hz, "
               "field range %g mT, half domain %g x %g mm, %s\n",
               d.youngs_modulus, d.swimmer_length * 1e3, d.thickness * 1e3, d.fluid_viscosity, d.actuation_frequency,
-              d.field_range * 1e3, 0.5 * d.domain_width * 1e3, d.domain_height * 1e3, scheme_name(o).c_str());
+              d.field_range * 1e3, 0.5 * d.domain_width * 1e3, d.domain_height * 1e3, presets::integrator_name(o.base).c_str());
   if (std::any_of(o.studies.begin(), o.studies.end(), [](const Study& s) { return s.kind == StudyKind::grid; }))
     std::printf("grid study: the refinement box refines; far field kept (largest element %g mm, growth %g)\n",
                 d.fluid_coarse_size * 1e3, d.fluid_growth);
@@ -455,7 +432,7 @@ int run(const Options& o) {
   std::vector<double> work;
   for (const Study& s : o.studies)
     for (double v : s.values) {
-      const auto p = discretised(s.kind, v);
+      const auto p = discretised(s.kind, v, o.base);
       work.push_back(static_cast<double>(steps_of(p, o.cycles)) * cells_of(p));
     }
   double work_done = 0, wall_done = 0;
@@ -474,7 +451,7 @@ int run(const Options& o) {
       try {
         r = run_one(s, v, o);
       } catch (...) {  // keep what this study has so far on screen (the CSV has it already)
-        if (!results.back().runs.empty()) print_table(results.back(), o.cycles);
+        if (!results.back().runs.empty()) print_table(results.back(), o.cycles, o.base);
         throw;
       }
       std::fprintf(stderr, "[run %zu/%zu] c = %.5g mm/s, %lld fluid unknowns, %zu steps, %.1f s\n", index + 1,
@@ -485,7 +462,7 @@ int run(const Options& o) {
       wall_done += r.wall;
       ++index;
     }
-    print_table(results.back(), o.cycles);
+    print_table(results.back(), o.cycles, o.base);
   }
   std::printf("\nwrote %s\n", csv.string().c_str());
   return 0;

@@ -21,7 +21,10 @@ if(EPHYRA_BUILD_TESTS)
       "variant_and_fraction|--glide-fraction 0.3 --variant S3|--glide-fraction conflicts with --variant = S3"
       "given_twice|--dt 1e-4 --dt 2e-4|--dt given twice"
       "vtk_output|--vtk-interval 1 --cycles 100|more than the cap of 20 GB: raise --vtk-interval"
-      "dt_zero|--dt 0|--dt \\(jellyfishbot.time_step\\) = 0 s: must be finite and > 0")
+      "dt_zero|--dt 0|--dt \\(jellyfishbot.time_step\\) = 0 s: must be finite and > 0"
+      "fast_and_coarse|--coarse --fast|--fast conflicts with --coarse"
+      "integrator_unknown|--integrator euler|--integrator = 'euler': must be newmark, trapezoidal or generalized-alpha"
+      "rho_infinity_range|--fast --rho-infinity 1.5|--rho-infinity \\(generalized_alpha.rho_infinity\\) = 1.5: must be in \\[0, 1\\]")
   foreach(case IN LISTS refusals)
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)

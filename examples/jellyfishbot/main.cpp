@@ -65,6 +65,7 @@
 #include "ephyra/sweep/stable_step.hpp"
 #include "ephyra/version.hpp"
 #include "../common/command_line.hpp"
+#include "../common/integrator_choice.hpp"
 #include "../common/nondimensional.hpp"
 #include "../common/run_control.hpp"
 
@@ -101,6 +102,7 @@ const std::vector<NumberOption>& number_options() {
       {"fluid-density", &Parameters::fluid_density, "kg/m^3", {"jellyfishbot.fluid_density"}},
       {"youngs-modulus", &Parameters::youngs_modulus, "Pa", {"beam_section.youngs_modulus"}},
       {"dt", &Parameters::time_step, "s", {"jellyfishbot.time_step"}},
+      {"rho-infinity", &Parameters::rho_infinity, "", {"jellyfishbot.rho_infinity", "generalized_alpha.rho_infinity"}},
       {"fine-size", &Parameters::fluid_fine_size, "m", {"jellyfishbot.fluid_fine_size"}},
       {"coarse-size", &Parameters::fluid_coarse_size, "m", {"jellyfishbot.fluid_coarse_size"}},
       {"growth", &Parameters::fluid_growth, "", {"jellyfishbot.fluid_growth"}},
@@ -112,8 +114,9 @@ const std::vector<NumberOption>& number_options() {
 }
 
 // The other options a run record holds, and those only the command line takes.
-const std::vector<std::string> record_options = {"cycles", "elements", "mode", "domain", "contact", "vtk-interval", "output"};
-const std::vector<std::string> profile_options = {"coarse", "table2", "variant"};
+const std::vector<std::string> record_options = {"cycles",  "elements",     "mode",  "domain", "contact",
+                                                 "integrator", "vtk-interval", "output"};
+const std::vector<std::string> profile_options = {"fast", "coarse", "table2", "variant"};
 const std::vector<std::string> command_line_only = {"config", "restart", "validate", "help", "test-kill-at-step",
                                                     "test-signal-at-step"};
 
@@ -152,6 +155,11 @@ void print_help() {
       "  --fine-size H      fluid element size at the swimmer (m), > 0           default %g m\n"
       "  --coarse-size H, --growth G\n"
       "                     largest fluid element (m) and size ratio of neighbours  default %g m, %g\n"
+      "  --integrator I     newmark (the paper's gamma = 1, beta = 1/2) | trapezoidal (gamma = 1/2, beta = 1/4)\n"
+      "                     | generalized-alpha (second order; --rho-infinity R in [0, 1], default 0.8)  default newmark\n"
+      "  --fast             the fast profile (presets::make_fast): generalized-alpha, dt = 0.2 ms, 0.05 mm fluid\n"
+      "                     elements; c within 1 %% of the converged value at about a third of the defaults' work\n"
+      "                     (the defaults are the paper's discretisation, presets::make_paper)\n"
       "  --coarse           quick look: 40 elements, dt = 0.25 ms, 0.1 mm / 0.4 mm fluid elements, growth 1.3\n"
       "  --stroke-offset B, --relaxation-easing A, --contraction-sharpness Q, --glide-drift D,\n"
       "  --contraction-delay E\n"
@@ -179,8 +187,9 @@ void print_help() {
       "  --help             this text\n"
       "  --test-kill-at-step N, --test-signal-at-step N\n"
       "                     for the tests: SIGKILL / SIGINT to itself after step N\n\n"
-      "--coarse, --table2 and --variant set several values at once; an explicit option overrides the\n"
-      "value --coarse sets, and one that --table2 or --variant also sets is refused as a conflict.\n"
+      "--fast, --coarse, --table2 and --variant set several values at once; an explicit option overrides\n"
+      "the values --fast or --coarse set, and one that --table2 or --variant also sets is refused as a\n"
+      "conflict; --fast and --coarse exclude each other.\n"
       "Before any work the run must have at least one step and at most %g, and its history and VTK\n"
       "frames at most %g GB. Output: run.ini, history.csv, cycles.csv, tip_loop.svg, displacement.svg,\n"
       "checkpoint.bin and vtk/ in DIR. The stroke's shape is calibrated on the reference case under the\n"
@@ -206,7 +215,15 @@ bool known_option(const std::string& name) {
   return contains(record_options, name) || contains(profile_options, name) || contains(command_line_only, name);
 }
 
-bool is_flag(const std::string& name) { return name == "coarse" || name == "validate" || name == "help"; }
+bool is_flag(const std::string& name) {
+  return name == "fast" || name == "coarse" || name == "validate" || name == "help";
+}
+
+// The --integrator value of p's integrator (the three the option offers).
+const char* integrator_option(const Parameters& p) {
+  if (p.integrator == presets::TimeIntegrator::generalized_alpha) return "generalized-alpha";
+  return p.newmark_gamma == 0.5 && p.newmark_beta == 0.25 ? "trapezoidal" : "newmark";
+}
 
 // "--dt (from run.ini:12)" or "--dt"
 std::string where(const examples::Settings& s, const std::string& name) {
@@ -243,6 +260,14 @@ void resolve(Options& o) {
     if (!known_option(name)) throw InvalidParameter("unknown option '--" + name + "' (" + entry.source + "; see --help)");
   auto& p = o.swimmer;
   const auto text = [&](const std::string& name) -> const std::string& { return s.at(name).value; };
+  const bool fast = s.has("fast") && parse_switch(where(s, "fast"), text("fast"));
+  if (fast) {
+    if (s.has("coarse") && parse_switch(where(s, "coarse"), text("coarse")))
+      throw InvalidParameter(where(s, "fast") + " conflicts with " + where(s, "coarse") +
+                             ": both set the discretisation; give one or the other");
+    presets::make_fast(p);
+    o.profiles.push_back("fast");
+  }
   if (s.has("coarse") && parse_switch(where(s, "coarse"), text("coarse"))) {
     presets::make_coarse(p);
     o.profiles.push_back("coarse");
@@ -291,6 +316,7 @@ void resolve(Options& o) {
     else throw InvalidParameter(where(s, "domain") + " = '" + m + "': must be comoving-quiescent, comoving-open or lab-channel");
   }
   if (s.has("contact")) p.contact.enabled = parse_switch(where(s, "contact"), text("contact"));
+  if (s.has("integrator")) examples::apply_integrator_option(p, where(s, "integrator"), text("integrator"));
   if (s.has("test-kill-at-step"))
     o.kill_at_step = static_cast<std::size_t>(examples::parse_integer(where(s, "test-kill-at-step"), text("test-kill-at-step"), 1));
   if (s.has("test-signal-at-step"))
@@ -411,6 +437,7 @@ void write_run_record(const Options& o, const std::string& command, const std::s
                                                                                     : "comoving-quiescent")
        << "\n"
        << "contact = " << (p.contact.enabled ? "on" : "off") << "\n"
+       << "integrator = " << integrator_option(p) << "\n"
        << "vtk-interval = " << o.vtk_interval << "\n"
        << "output = " << o.output_directory.string() << "\n";
   });
@@ -429,8 +456,8 @@ void print_parameters(const Options& o) {
               p.actuation_frequency, p.field_range * 1e3, p.field_prefactor, p.relaxation_fraction,
               p.contraction_fraction, p.glide_fraction, p.stroke_offset * 1e3, p.relaxation_easing,
               p.contraction_sharpness, p.glide_drift, p.contraction_delay);
-  std::printf("  beam %d elements, dt = %g s, Newmark gamma = %g beta = %g; fluid elements %g mm at the swimmer\n",
-              p.beam_elements, p.time_step, p.newmark_gamma, p.newmark_beta, p.fluid_fine_size * 1e3);
+  std::printf("  beam %d elements, dt = %g s, %s; fluid elements %g mm at the swimmer\n", p.beam_elements, p.time_step,
+              presets::integrator_name(p).c_str(), p.fluid_fine_size * 1e3);
   const analysis::NondimensionalParameters nd = examples::nondimensional_parameters(p, p.magnetization.tangential.m0);
   const auto n = analysis::nondimensional_numbers(nd);
   std::printf("  nondimensional: F_n = %.4g, I_n = %.4g, M_n = %.4g, R_n = %.4g, D_n = %.4g\n", n.fluid_number,
@@ -490,11 +517,9 @@ struct SignalAtStep {
   }
 };
 
-int run(const Options& o, const std::string& command) {
-  print_parameters(o);
-  std::filesystem::create_directories(o.output_directory);
+template <class Swimmer>
+int run_swimmer(const Options& o, const std::string& command, Swimmer& s) {
   const auto& p = o.swimmer;
-  auto s = presets::jellyfishbot(p, o.mode);
   const auto steps = static_cast<std::size_t>(std::llround(o.cycles / (p.actuation_frequency * p.time_step)));
   const std::size_t per_cycle = std::max<std::size_t>(1, s.steps_per_cycle());
   const auto checkpoint_path = o.output_directory / "checkpoint.bin";
@@ -551,6 +576,15 @@ int run(const Options& o, const std::string& command) {
   std::printf("  %zu steps in %.1f s wall: %.2f ms per step\n", taken, wall, taken > 0 ? 1e3 * wall / double(taken) : 0.0);
   report(o, history_path);
   return status;
+}
+
+int run(const Options& o, const std::string& command) {
+  print_parameters(o);
+  std::filesystem::create_directories(o.output_directory);
+  return presets::with_integrator(o.swimmer, [&](auto integrator) {
+    auto s = presets::jellyfishbot(o.swimmer, std::move(integrator), o.mode);
+    return run_swimmer(o, command, s);
+  });
 }
 
 // ---- --validate -----------------------------------------------------------------------------

@@ -31,9 +31,14 @@
 #include "ephyra/magnetics/jellyfish_stroke.hpp"
 #include "ephyra/magnetics/magnetization.hpp"
 #include "ephyra/swimmer/swimmer.hpp"
+#include "ephyra/time/generalized_alpha.hpp"
 #include "ephyra/time/newmark.hpp"
 
 namespace ephyra::presets {
+
+/// \brief The time integrator of JellyfishbotParameters: the paper's Newmark family (gamma, beta)
+/// or the generalized-alpha method of Chung & Hulbert (1993).
+enum class TimeIntegrator { newmark, generalized_alpha };
 
 /// \brief The stroke variants of Table I (phase split relaxation / contraction / glide, % of
 /// the period). S1 is the reference 30 / 48.3 / 21.7.
@@ -158,8 +163,13 @@ struct JellyfishbotParameters {
   // ---- discretisation of the paper (Sec. II G, II A) ----
   int beam_elements = 100;       ///< on the whole swimmer (50 per lappet)
   double time_step = 1.0e-4;     ///< dt (s)
+  /// The time integrator: Newmark (newmark_gamma, newmark_beta), the paper's, or generalized-alpha
+  /// (rho_infinity). presets::jellyfishbot(p) builds the Newmark swimmer; with_integrator(p, f)
+  /// hands either to f.
+  TimeIntegrator integrator = TimeIntegrator::newmark;
   double newmark_gamma = 1.0;    ///< Newmark gamma (paper default; first order, dissipative)
   double newmark_beta = 0.5;     ///< Newmark beta
+  double rho_infinity = 0.8;     ///< generalized-alpha's spectral radius at large steps, in [0, 1]
   // ---- magnetics (Sec. II B, IV C, Eq. 8-9) ----
   double vacuum_permeability = 12.57e-7;  ///< mu0 (N/A^2), Sec. II B; B is given directly, so unused by the model
   magnetics::TrigonometricMagnetizationParameters magnetization{};  ///< Eq. 8-9, right lappet
@@ -279,6 +289,7 @@ struct JellyfishbotParameters {
                              ": must be even (the same number on each lappet)");
     require_positive("jellyfishbot.time_step", time_step, "s");
     time::NewmarkParameters{newmark_gamma, newmark_beta}.validate();
+    time::GeneralizedAlphaParameters{rho_infinity}.validate();
     magnetization.validate();
     stroke().validate();
     require_positive("jellyfishbot.fluid_fine_size", fluid_fine_size, "m");
@@ -321,6 +332,34 @@ inline void make_coarse(JellyfishbotParameters& p) {
   p.fluid_fine_size = 0.1e-3;
   p.fluid_coarse_size = 0.4e-3;
   p.fluid_growth = 1.3;
+}
+
+/// \brief The paper's discretisation (Sec. II G): 100 beam elements, dt = 0.1 ms, Newmark gamma = 1,
+/// beta = 1/2; the fluid grid the paper does not give is the preset's (0.04 mm at the swimmer, 0.25 mm
+/// far from it, growth 1.2), within 0.1 % of a 0.032 mm grid. These are the defaults: the profile sets
+/// them again over a changed p. Measured: examples/convergence/README.md.
+inline void make_paper(JellyfishbotParameters& p) {
+  const JellyfishbotParameters d;
+  p.beam_elements = d.beam_elements;
+  p.time_step = d.time_step;
+  p.integrator = TimeIntegrator::newmark;
+  p.newmark_gamma = d.newmark_gamma;
+  p.newmark_beta = d.newmark_beta;
+  p.fluid_fine_size = d.fluid_fine_size;
+  p.fluid_coarse_size = d.fluid_coarse_size;
+  p.fluid_growth = d.fluid_growth;
+}
+
+/// \brief The cheapest discretisation measured within 1 % of the converged speed, with finer grids
+/// no farther: generalized-alpha (rho_inf = 0.8, second order) at dt = 0.2 ms, 0.05 mm fluid elements
+/// at the swimmer (0.25 mm far, growth 1.2), 100 beam elements. About a third of the paper profile's
+/// work. Measured: examples/convergence/README.md.
+inline void make_fast(JellyfishbotParameters& p) {
+  make_paper(p);
+  p.integrator = TimeIntegrator::generalized_alpha;
+  p.rho_infinity = 0.8;
+  p.time_step = 2.0e-4;
+  p.fluid_fine_size = 0.05e-3;
 }
 
 /// \brief The swimmer type presets::jellyfishbot builds with another time integrator (a
@@ -406,10 +445,34 @@ template <concepts::integrator_model Integrator>
       magnetics::TrigonometricMagnetization(p.magnetization));
 }
 
-/// \brief The ready jellyfishbot with the paper's integrator, Newmark (p.newmark_gamma, p.newmark_beta).
+/// \brief The ready jellyfishbot with the Newmark integrator (p.newmark_gamma, p.newmark_beta).
+/// \throws InvalidParameter when p.integrator is generalized_alpha, whose swimmer is another type:
+///         build it with with_integrator(p, f) or jellyfishbot(p, time::GeneralizedAlpha(...), mode).
 [[nodiscard]] inline JellyfishbotSwimmer jellyfishbot(const JellyfishbotParameters& p = {},
                                                       DomainMode mode = DomainMode::half) {
+  if (p.integrator != TimeIntegrator::newmark)
+    throw InvalidParameter("jellyfishbot.integrator = generalized_alpha: presets::jellyfishbot(p) builds the Newmark "
+                           "swimmer; use presets::with_integrator(p, f) or jellyfishbot(p, time::GeneralizedAlpha(...))");
   return jellyfishbot(p, time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}), mode);
+}
+
+/// \brief f(integrator) with the integrator p names (time::Newmark or time::GeneralizedAlpha), for code
+/// that runs either: with_integrator(p, [&](auto i) { auto s = jellyfishbot(p, i); ... }).
+template <class F>
+decltype(auto) with_integrator(const JellyfishbotParameters& p, F&& f) {
+  if (p.integrator == TimeIntegrator::generalized_alpha)
+    return f(time::GeneralizedAlpha(time::GeneralizedAlphaParameters{p.rho_infinity}));
+  return f(time::Newmark(time::NewmarkParameters{p.newmark_gamma, p.newmark_beta}));
+}
+
+/// \brief The integrator p names, in words ("Newmark gamma = 1, beta = 0.5").
+[[nodiscard]] inline std::string integrator_name(const JellyfishbotParameters& p) {
+  std::ostringstream os;
+  if (p.integrator == TimeIntegrator::generalized_alpha)
+    os << "generalized-alpha rho_inf = " << p.rho_infinity;
+  else
+    os << "Newmark gamma = " << p.newmark_gamma << ", beta = " << p.newmark_beta;
+  return os.str();
 }
 
 }  // namespace ephyra::presets
