@@ -261,4 +261,14 @@ class ImmersedPointSet {
   std::vector<Group> m_groups;
 };
 
+/// \brief The sum of a group's entries of a point vector (2 per point, in the set's order): the
+/// total force of a group's multipliers, say (zero when `values` has not 2 entries per point).
+[[nodiscard]] inline Vector2 group_force(const ImmersedPointSet& points, const Vector& values, std::size_t group) {
+  Vector2 f(0, 0);
+  if (values.size() != 2 * static_cast<index_type>(points.size())) return f;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points.point(i).group == group) f += values.segment<2>(2 * static_cast<index_type>(i));
+  return f;
+}
+
 }  // namespace ephyra::coupling

@@ -383,6 +383,31 @@ class BeamStructure {
     return out;
   }
 
+  /// \brief The static residual at a configuration d (all dofs, not necessarily the current
+  /// one): r = f_int(d) - f_ext(d, time()) with the loads, the couple and the contacts at full
+  /// value, zero at the constrained dofs; and, when `tangent` is given, dr/dd = K_t + K_load
+  /// there (the symmetric band, identity rows and columns at the constrained dofs; its pattern
+  /// is created on the first call). For a solver that finds the static equilibrium together
+  /// with other unknowns (coupling::solve_steady_fsi). Returns the force scale (the largest of
+  /// max|f_int| with reactions and max|f_ext|).
+  double static_residual(const Vector& d, Vector& r, SparseMatrix* tangent = nullptr) {
+    check_size("static configuration", d);
+    if (r.size() != dof_count()) r.resize(dof_count());
+    const double scale = assemble_static(d, 1.0, r);
+    if (tangent) copy_jacobian(*tangent);
+    return scale;
+  }
+
+  /// \brief Takes d as a static equilibrium found outside solve_static: the configuration,
+  /// zero velocity and acceleration, and the elements commit to d.
+  void accept_static_configuration(const Vector& d) {
+    check_size("static configuration", d);
+    m_state.d = d;
+    m_state.v.setZero();
+    m_state.a.setZero();
+    commit_elements(m_state.d);
+  }
+
   /// \brief Internal force f_int(d) at the current configuration (all dofs; allocates).
   [[nodiscard]] Vector internal_force() const {
     Vector f = Vector::Zero(dof_count());
@@ -733,20 +758,27 @@ class BeamStructure {
       if (m_constrained[i]) A.set_identity_row(i);
   }
 
+  // The static residual f_int(d) - lambda f_ext(d, time()) into r (zero at constrained dofs)
+  // and its tangent into m_jacobian (identity rows there); returns the force scale.
+  double assemble_static(const Vector& d, double lambda, Vector& r) {
+    const double scale = assemble(d, lambda, m_time, false, 0.0, 1.0, r, &m_jacobian);
+    for (Eigen::Index i = 0; i < dof_count(); ++i)
+      if (m_constrained[i]) r(i) = 0.0;
+    apply_identity_rows(m_jacobian);
+    return scale;
+  }
+
   // Newton iterations for the load factor lambda from the current d; returns the number of
   // iterations, or -1 on failure (the caller restores d and bisects).
   int newton_static(double lambda, double tolerance, int max_iterations, double& residual) {
     Vector& d = m_state.d;
     for (int it = 0;; ++it) {
-      const double scale = assemble(d, lambda, m_time, false, 0.0, 1.0, m_work, &m_jacobian);
-      for (Eigen::Index i = 0; i < dof_count(); ++i)
-        if (m_constrained[i]) m_work(i) = 0.0;
+      const double scale = assemble_static(d, lambda, m_work);
       const double rn = m_work.template lpNorm<Eigen::Infinity>();
       residual = rn;
       if (!std::isfinite(rn)) return -1;
       if (rn <= std::max(tolerance * scale, residual_floor()) || rn == 0.0) return it;
       if (it == max_iterations) return -1;
-      apply_identity_rows(m_jacobian);
       m_factor = m_jacobian;
       if (!m_factor.factorize()) return -1;
       m_correction = m_work;

@@ -157,11 +157,7 @@ class SchurPointCoupling {
   [[nodiscard]] const Vector& multipliers() const { return m_lambda; }
   /// \brief Sum of the multipliers of a group: total force on the fluid (N/m).
   [[nodiscard]] Vector2 force_on_fluid(const ImmersedPointSet& points, std::size_t group) const {
-    Vector2 f(0, 0);
-    if (m_lambda.size() != 2 * static_cast<index_type>(points.size())) return f;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (points.point(i).group == group) f += m_lambda.segment<2>(2 * static_cast<index_type>(i));
-    return f;
+    return group_force(points, m_lambda, group);
   }
   /// \brief Hydrodynamic force on a group (N/m): minus force_on_fluid.
   [[nodiscard]] Vector2 force_on_body(const ImmersedPointSet& points, std::size_t group) const {

@@ -60,6 +60,88 @@ struct SteadyAccess {
   }
 };
 
+// The full nonlinear steady system of a fluid, R(x) = K x + N(u) - F with the Dirichlet rows
+// replaced by x_c = g_c (held in the iterate, their residual zero), and its Newton matrix: what
+// solve_steady iterates on, and the fluid block of the coupled steady solve
+// (coupling/steady.hpp). x = [velocity dofs; pressure dofs p / s], s = pressure_scale().
+template <class F>
+class SteadyFluidSystem {
+ public:
+  explicit SteadyFluidSystem(const F& fluid) : m_fluid(&fluid) {
+    const index_type nv = fluid.num_velocity_dofs(), n = fluid.num_dofs();
+    m_nv = nv;
+    const int nex = fluid.grid().elements_x(), ney = fluid.grid().elements_y();
+    m_base.reserve(static_cast<std::size_t>(nex) * ney * 468);
+    double max_diag = 0;
+    double max_div = 0;
+    SteadyAccess::element_triplets(fluid, m_base, max_diag, max_div);
+    m_scale = max_diag / max_div;
+    for (auto& t : m_base) {
+      if (t.row() >= nv || t.col() >= nv) t = Triplet(t.row(), t.col(), m_scale * t.value());
+    }
+    m_k.resize(n, n);
+    m_k.setFromTriplets(m_base.begin(), m_base.end());
+    m_force.setZero(n);
+    m_none.setZero(nv);
+  }
+
+  [[nodiscard]] index_type size() const { return m_fluid->num_dofs(); }
+  /// The pressure scale s of the unknowns (x holds p / s).
+  [[nodiscard]] double pressure_scale() const { return m_scale; }
+
+  /// The fluid's current level as an iterate, with the Dirichlet values at fluid.time().
+  [[nodiscard]] Vector initial_iterate() const {
+    const F& f = *m_fluid;
+    const index_type nv = f.num_velocity_dofs(), np = f.num_pressure_dofs();
+    Vector x = Vector::Zero(f.num_dofs());
+    x.head(nv) = f.velocity();
+    x.tail(np) = f.pressure() / m_scale;
+    const auto& constraints = SteadyAccess::constraints(f);
+    Vector values(static_cast<index_type>(constraints.size()));
+    SteadyAccess::constraint_values(f, f.time(), values);
+    for (std::size_t c = 0; c < constraints.size(); ++c) x[constraints[c].dof] = values[static_cast<index_type>(c)];
+    return x;
+  }
+
+  /// R = K x + N(u) - F into `residual`, zero in the constrained rows.
+  void residual(const Vector& x, Vector& residual) {
+    // the explicit terms add -N + F into `force`
+    m_force.setZero();
+    const Vector u = x.head(m_nv);
+    SteadyAccess::explicit_terms(*m_fluid, u, m_none, m_fluid->time(), m_force);
+    residual.noalias() = m_k * x;
+    residual -= m_force;
+    for (const auto& c : SteadyAccess::constraints(*m_fluid)) residual[c.dof] = 0.0;
+  }
+  /// F - N(u) of the last residual() (velocity rows; zero elsewhere).
+  [[nodiscard]] const Vector& last_force() const { return m_force; }
+  /// K (pressure rows and columns scaled by s), constrained rows included.
+  [[nodiscard]] const SparseMatrix& linear_operator() const { return m_k; }
+
+  /// dR/dx at x as triplets appended to `out`: K + dN/du among the free dofs, 1 on the
+  /// diagonal of each constrained one.
+  void jacobian(const Vector& x, std::vector<Triplet>& out) {
+    m_trip = m_base;
+    if constexpr (F::has_convection) {
+      const Vector u = x.head(m_nv);
+      SteadyAccess::convection_jacobian(*m_fluid, u, m_trip);
+    }
+    out.reserve(out.size() + m_trip.size());
+    for (const auto& t : m_trip) {
+      if (!m_fluid->is_constrained(t.row()) && !m_fluid->is_constrained(t.col())) out.push_back(t);
+    }
+    for (const auto& c : SteadyAccess::constraints(*m_fluid)) out.emplace_back(static_cast<int>(c.dof), static_cast<int>(c.dof), 1.0);
+  }
+
+ private:
+  const F* m_fluid;
+  index_type m_nv = 0;
+  double m_scale = 1.0;
+  std::vector<Triplet> m_base, m_trip;
+  SparseMatrix m_k;
+  Vector m_force, m_none;
+};
+
 }  // namespace detail
 
 /// \brief Steady flow in the grid frame (frame velocity w held, boundary data and body force at
@@ -69,49 +151,17 @@ struct SteadyAccess {
 /// SolverFailure if Newton does not converge in options.max_iterations.
 template <ConvectionMode Mode>
 int solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const SteadySolveOptions& opt = {}) {
-  using Access = detail::SteadyAccess;
   opt.validate();
-  const index_type nv = fluid.num_velocity_dofs(), np = fluid.num_pressure_dofs(), n = fluid.num_dofs();
-  const auto& constraints = Access::constraints(fluid);
-  const int nex = fluid.grid().elements_x(), ney = fluid.grid().elements_y();
-  std::vector<Triplet> base;
-  base.reserve(static_cast<std::size_t>(nex) * ney * 468);
-  double max_diag = 0;
-  double max_div = 0;
-  Access::element_triplets(fluid, base, max_diag, max_div);
-  const double s = max_diag / max_div;
-  for (auto& t : base) {
-    if (t.row() >= nv || t.col() >= nv) t = Triplet(t.row(), t.col(), s * t.value());
-  }
-  SparseMatrix k_full(n, n);
-  k_full.setFromTriplets(base.begin(), base.end());
-  Vector x = Vector::Zero(n);
-  x.head(nv) = fluid.velocity();
-  x.tail(np) = fluid.pressure() / s;
-  Vector values(static_cast<index_type>(constraints.size()));
-  Access::constraint_values(fluid, fluid.time(), values);
-  for (std::size_t c = 0; c < constraints.size(); ++c) x[constraints[c].dof] = values[static_cast<index_type>(c)];
-  Vector force = Vector::Zero(n);
-  Vector none = Vector::Zero(nv);
+  const index_type nv = fluid.num_velocity_dofs(), n = fluid.num_dofs();
+  detail::SteadyFluidSystem<BasicTaylorHoodFluid<Mode>> system(fluid);
+  Vector x = system.initial_iterate();
   Vector residual(n);
   Eigen::SparseLU<SparseMatrix> lu;
-  std::vector<Triplet> trip;
+  std::vector<Triplet> filtered;
   for (int it = 1; it <= opt.max_iterations; ++it) {
-    // R = K x + N(u) - F (the explicit terms add -N + F into `force`)
-    force.setZero();
-    const Vector u = x.head(nv);
-    Access::explicit_terms(fluid, u, none, fluid.time(), force);
-    residual.noalias() = k_full * x;
-    residual -= force;
-    for (const auto& c : constraints) residual[c.dof] = 0.0;
-    trip = base;
-    if constexpr (BasicTaylorHoodFluid<Mode>::has_convection) Access::convection_jacobian(fluid, u, trip);
-    std::vector<Triplet> filtered;
-    filtered.reserve(trip.size());
-    for (const auto& t : trip) {
-      if (!fluid.is_constrained(t.row()) && !fluid.is_constrained(t.col())) filtered.push_back(t);
-    }
-    for (const auto& c : constraints) filtered.emplace_back(static_cast<int>(c.dof), static_cast<int>(c.dof), 1.0);
+    system.residual(x, residual);
+    filtered.clear();
+    system.jacobian(x, filtered);
     SparseMatrix jac(n, n);
     jac.setFromTriplets(filtered.begin(), filtered.end());
     if (it == 1) lu.analyzePattern(jac);  // the pattern is the same every iteration
@@ -125,7 +175,7 @@ int solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const SteadySolveOptions& op
     if (!x.allFinite())
       throw SolverFailure("fluid::solve_steady: non-finite iterate", fluid.time(), static_cast<std::size_t>(it), change);
     if (change <= opt.tolerance * scale) {
-      Access::set_steady_level(fluid, x, s);
+      detail::SteadyAccess::set_steady_level(fluid, x, system.pressure_scale());
       return it;
     }
   }

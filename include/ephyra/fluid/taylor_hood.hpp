@@ -506,6 +506,24 @@ class BasicTaylorHoodFluid {
     return st;
   }
 
+  /// \brief The spatial derivatives of the weights of velocity_stencil(p), in the same node
+  /// order: gradient[k] = (d/dx, d/dy) of weight k at lab point p (1/m); throws if p is outside.
+  /// The velocity gradient at p is sum_k u_k gradient[k]^T; a point moved by dX changes its
+  /// interpolation row by gradient . dX (within its element).
+  [[nodiscard]] std::array<Vector2, 9> velocity_stencil_gradient(const Vector2& p) const {
+    int i = 0, j = 0;
+    double s = 0, t = 0;
+    locate(p, i, j, s, t);
+    const double gx = 2.0 / m_grid.width(i), gy = 2.0 / m_grid.height(j);
+    std::array<Vector2, 9> g{};
+    for (int b = 0; b < 3; ++b)
+      for (int a = 0; a < 3; ++a)
+        g[static_cast<std::size_t>(3 * b + a)] =
+            Vector2(detail::quadratic_derivative(a, s) * detail::quadratic(b, t) * gx,
+                    detail::quadratic(a, s) * detail::quadratic_derivative(b, t) * gy);
+    return g;
+  }
+
   /// \brief True if lab point p lies in the grid (where the fluid can be queried).
   [[nodiscard]] bool contains(const Vector2& p) const {
     const double xi = p.x() - m_offset.x(), eta = p.y() - m_offset.y();
