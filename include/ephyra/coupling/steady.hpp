@@ -29,9 +29,22 @@
 // a time loop.
 //
 // The first iterate: the fluid's current level (with the Dirichlet values at fluid.time()), zero
-// multipliers, the beam's current configuration. Optionally (SteadyFsiOptions::rigid_start)
-// Newton first solves the flow past the body held in that configuration (fluid and multipliers
-// alone, the beam rows replaced by d = d_0), then the whole system from there.
+// multipliers, the beam's current configuration. The first iterations carry a compliance in the
+// points' rows, R_c = C u - V + c lambda (the penalty coupling's slip, PenaltyCoupling), reduced
+// tenfold per iteration and dropped once the relative residual is below 1e-2
+// (SteadyFsiOptions::regularisation, release): from there on the iteration is Newton's on the
+// exact system. Without it the first corrections can excite multiplier patterns that the fluid
+// hardly sees. Points spaced h/2 along a line of velocity nodes, where they sit at the quarter
+// points s = -1/2, +1/2 of the elements, are such a case: the alternating pattern +-lambda has
+// sum_k lambda_k N_j(X_k) = 0 for every node j (N = (3/8, 3/4, -1/8) at s = -1/2), so
+// S = C A^-1 C^T is singular for the straight body. The multipliers of the straight body's flow
+// then alternate by hundreds of times the physical point force (Turek & Hron's flag on its
+// coarse grid: |lambda| = 660 against 1 N/m), and with them the shape derivatives; the bent
+// body's points are off the node line and the solution is regular (|lambda| = 1 N/m), but a
+// Newton started from the straight body's multipliers jumps out of reach of it. Optionally
+// (SteadyFsiOptions::rigid_start) Newton first solves the flow past the body held in the first
+// configuration (fluid and multipliers alone, the beam rows replaced by d = d_0), then the whole
+// system from there.
 // ---------------------------------------------------------------------------------------
 #pragma once
 
@@ -60,6 +73,15 @@ struct SteadyFsiOptions {
   /// force (or below its rounding floor, BeamStructure::residual_floor()).
   double tolerance = 1e-10;
   int max_iterations = 20;  ///< of the coupled Newton (the rigid start has as many again)
+  /// The first iterations' compliance c in the points' rows, R_c = C u - V + c lambda, in units
+  /// of 1 / mu (mu the fluid's viscosity): c = regularisation / mu at the first iterate, a tenth
+  /// of it at each next one, and 0 from the first iterate whose relative residual is below
+  /// `release` on (0: none). It keeps the first corrections from exciting multiplier patterns
+  /// that the fluid's velocity space hardly sees: points sitting exactly on a line of velocity
+  /// nodes, at the quarter points of the elements, make S = C A^-1 C^T nearly singular for the
+  /// straight body; the bent one at the solution is regular (see the file comment).
+  double regularisation = 1e-3;
+  double release = 1e-2;  ///< the relative residual below which the compliance is dropped
   /// Newton on fluid and multipliers with the body held first, down to this relative residual
   /// (0: start the coupled Newton at once).
   double rigid_start = 0.0;
@@ -67,6 +89,8 @@ struct SteadyFsiOptions {
   void validate() const {
     require_in_open_closed("steady_fsi.tolerance", tolerance, 0.0, 1e-2);
     require_at_least("steady_fsi.max_iterations", max_iterations, 1);
+    require_in_range("steady_fsi.regularisation", regularisation, 0.0, 1.0);
+    require_in_range("steady_fsi.release", release, tolerance, 1.0);
     require_in_range("steady_fsi.rigid_start", rigid_start, 0.0, 1.0);
   }
 };
@@ -173,6 +197,12 @@ class SteadyFsiSystem {
   void hold_body(bool hold) { m_hold = hold; }
   [[nodiscard]] bool holds_body() const { return m_hold; }
 
+  /// A compliance c (1/(Pa s)) in the points' rows, R_c = C u - V + c lambda: the penalty
+  /// coupling's slip lambda / kappa with c = 1 / kappa (PenaltyCoupling); 0 (the default) for
+  /// the multipliers' exact constraint.
+  void set_compliance(double c) { m_compliance = c; }
+  [[nodiscard]] double compliance() const { return m_compliance; }
+
   /// Whether unknown i of z is fixed by the system (a Dirichlet fluid dof, a supported beam dof,
   /// or any beam dof while the body is held): its Newton row is the identity.
   [[nodiscard]] bool is_fixed(index_type i) const {
@@ -216,7 +246,7 @@ class SteadyFsiSystem {
           u += pl.stencil.weight[j] * x[dof];
           if (!m_fluid.is_constrained(dof)) m_point_forces[dof] += pl.stencil.weight[j] * l;
         }
-        r[row] = u - pl.velocity[c];
+        r[row] = u - pl.velocity[c] + m_compliance * l;
         worst = std::max(worst, std::abs(r[row]));
       }
     }
@@ -261,6 +291,7 @@ class SteadyFsiSystem {
           m_trip.emplace_back(static_cast<int>(dof), col, -w);  // dR_f / dlambda = -P C^T
           m_trip.emplace_back(col, static_cast<int>(dof), w);   // dR_c / dx = C
         }
+        if (m_compliance != 0.0) m_trip.emplace_back(col, col, m_compliance);
       }
     }
     const auto b0 = static_cast<int>(m_nf + m_m);
@@ -379,6 +410,7 @@ class SteadyFsiSystem {
   fluid::detail::SteadyFluidSystem<Fluid> m_system;
   index_type m_nf = 0, m_m = 0, m_nb = 0;
   bool m_hold = false;
+  double m_compliance = 0.0;
   double m_tolerance = SteadyFsiOptions{}.tolerance;
   std::vector<detail::SteadyPointPlace<stencil_type>> m_places;
   Vector m_rf, m_rb, m_gl, m_kx, m_point_forces;
@@ -388,18 +420,26 @@ class SteadyFsiSystem {
 
 namespace detail {
 
-// Newton on `system` from z until its relative residual is <= tolerance; the residual of each
-// iterate into history; returns the iterations (factorisations).
+// Newton on `system` from z until its relative residual is <= tolerance, with the compliance
+// `compliance` (reduced tenfold per iteration) until the residual is below `release`; the
+// residual of each iterate into history; returns the iterations (factorisations).
 template <class System>
-int steady_fsi_newton(System& system, Vector& z, double tolerance, int max_iterations, double time,
-                      std::vector<double>& history, double& factorisation_seconds, SteadyFsiResidual& last,
-                      const char* stage) {
+int steady_fsi_newton(System& system, Vector& z, double tolerance, int max_iterations, double compliance,
+                      double release, double time, std::vector<double>& history, double& factorisation_seconds,
+                      SteadyFsiResidual& last, const char* stage) {
   Vector r(system.size());
   SparseMatrix J;
   Eigen::SparseLU<SparseMatrix> lu;
+  double c = compliance;
   for (int it = 0;; ++it) {
     try {
+      system.set_compliance(c);
       last = system.residual(z, r);
+      if (c > 0 && last.relative() < release) {  // from here on the exact constraint
+        c = 0;
+        system.set_compliance(c);
+        last = system.residual(z, r);
+      }
     } catch (const OutsideDomain& e) {
       throw SolverFailure(std::string("coupling::solve_steady_fsi (") + stage + "): a point left the fluid: " + e.what(),
                           time, static_cast<std::size_t>(it), history.empty() ? 0.0 : history.back());
@@ -409,7 +449,7 @@ int steady_fsi_newton(System& system, Vector& z, double tolerance, int max_itera
     if (!std::isfinite(rel))
       throw SolverFailure(std::string("coupling::solve_steady_fsi (") + stage + "): non-finite residual", time,
                           static_cast<std::size_t>(it), rel);
-    if (rel <= tolerance) return it;
+    if (rel <= tolerance && c == 0) return it;
     if (it == max_iterations)
       throw SolverFailure(std::string("coupling::solve_steady_fsi (") + stage + "): Newton did not converge in " +
                               std::to_string(max_iterations) + " iterations",
@@ -429,6 +469,7 @@ int steady_fsi_newton(System& system, Vector& z, double tolerance, int max_itera
       throw SolverFailure(std::string("coupling::solve_steady_fsi (") + stage + "): non-finite Newton correction", time,
                           static_cast<std::size_t>(it + 1), rel);
     z += dz;
+    c *= 0.1;
   }
 }
 
@@ -454,14 +495,16 @@ SteadyFsiResult solve_steady_fsi(Fluid& fluid, Structure& beam, const ImmersedPo
   SteadyFsiResult out;
   out.unknowns = system.size();
   Vector z = system.initial_iterate();
+  const double c0 = options.regularisation / fluid.parameters().viscosity;
   if (options.rigid_start > 0) {
     system.hold_body(true);
-    out.rigid_iterations = detail::steady_fsi_newton(system, z, options.rigid_start, options.max_iterations, fluid.time(),
-                                                     out.rigid_history, out.factorisation_seconds, out.residual, "rigid start");
+    out.rigid_iterations =
+        detail::steady_fsi_newton(system, z, options.rigid_start, options.max_iterations, c0, options.release, fluid.time(),
+                                  out.rigid_history, out.factorisation_seconds, out.residual, "rigid start");
     system.hold_body(false);
   }
-  out.iterations = detail::steady_fsi_newton(system, z, options.tolerance, options.max_iterations, fluid.time(), out.history,
-                                             out.factorisation_seconds, out.residual, "coupled");
+  out.iterations = detail::steady_fsi_newton(system, z, options.tolerance, options.max_iterations, c0, options.release,
+                                             fluid.time(), out.history, out.factorisation_seconds, out.residual, "coupled");
   out.multipliers = z.segment(system.multiplier_offset(), system.multiplier_size());
   out.positions = system.positions();
   system.accept(z);
