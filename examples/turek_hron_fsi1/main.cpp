@@ -13,11 +13,13 @@
 // rest, and the flag's outline (both faces and the free end) as solved points off the beam's
 // centreline that turn with its cross-sections (ImmersedPointSet::add_beam_point with an offset).
 // coupling::LagrangeMultiplierCoupling holds the fluid to all of them and returns the point
-// forces to the beam; the steady state is reached by marching in time.
+// forces to the beam; the steady state is found by Newton's method on fluid, flag and multipliers
+// together (coupling::solve_steady_fsi), or (--march) reached by marching in time.
 //
 //   turek_hron_fsi1                     fine element size h = 0.01 m near the body
 //   turek_hron_fsi1 --fine-size 0.005   another h (m)
 //   turek_hron_fsi1 --study             the grids of the results page, h = 0.02, 0.01, 0.005 m
+//   turek_hron_fsi1 --march             the steady state by marching in time (with any of these)
 //   turek_hron_fsi1 --output DIR        history.csv (t, tip displacement, drag, lift) and summary.csv
 //   turek_hron_fsi1 --validate          the coarse grid, checks, exit code (CTest)
 //   turek_hron_fsi1 --help
@@ -29,6 +31,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +89,7 @@ struct Options {
   bool study = false;
   bool validate = false;
   bool help = false;
+  bool newton = true;          // the steady state by coupling::solve_steady_fsi; --march: by marching in time
 };
 
 struct State {
@@ -112,6 +116,13 @@ struct Result {
   double courant = 0;       // largest U dt / h_min seen
   double constraint = 0;    // largest relative |u(X_i) - V_i| of the steps
   double slip = 0;          // largest |u| / U halfway between neighbouring cylinder points, at the end
+  bool newton = false;      // found by the steady Newton (coupling::solve_steady_fsi), not by marching
+  // The march: how far u_x, u_y, drag and lift may still be from their end values, were their
+  // approach geometric: Delta rho / (1 - rho), Delta the change over the last second and rho its
+  // ratio to the change over the second before (infinite when that ratio is not below 1).
+  Eigen::Vector4d tail = Eigen::Vector4d::Constant(std::numeric_limits<double>::infinity());
+  int newton_iterations = 0;
+  double lu_seconds = 0;    // of the wall time, in the Newton's LU factorisations
 
   [[nodiscard]] double ux_error() const { return (state.tip.x() - reference_ux) / reference_ux; }
   [[nodiscard]] double uy_error() const { return (state.tip.y() - reference_uy) / reference_uy; }
@@ -140,52 +151,125 @@ std::vector<Vector2> add_flag_outline(coupling::ImmersedPointSet& pts, std::size
   return where;
 }
 
-Result run(const Options& o, const std::filesystem::path& output) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  Result r;
+// The benchmark on one grid: the fluid (not yet set up for a time step), the flag clamped at its
+// root and the body's points, with their counts in `r`.
+struct Model {
+  fluid::TaylorHoodFluid f;
+  Structure b;
+  coupling::ImmersedPointSet pts;
+  std::size_t cylinder = 0, flag = 0;
+  Polyline ring;
+  Eigen::Index tip = 0;
+};
+
+Model build_model(const Options& o, Result& r) {
   r.h = o.fine_size;
   r.shift = o.grid_shift;
+  // Two points per element width (coupling/point_coupling.hpp), one beam node per point pair.
+  const double spacing = 0.5 * o.fine_size;
+  r.beam_elements = flag_intervals(spacing);
+  Model m{benchmark_fluid(o.fine_size, o.grid_shift),
+          Structure::straight(Vector2(flag_root(), cylinder_centre.y()), point_a_reference, r.beam_elements,
+                              flag_section(o.stiffening)),
+          {}, 0, 0, cylinder_outline(spacing), 0};
+  r.unknowns = m.f.num_dofs();
+  r.elements_x = m.f.grid().elements_x();
+  r.elements_y = m.f.grid().elements_y();
+  m.b.set_support(0, beam::Support::clamped);
+  m.tip = m.b.node_count() - 1;
+  m.cylinder = m.pts.add_prescribed(m.ring, coupling::at_rest());
+  m.flag = m.pts.new_beam_group();
+  std::vector<Vector2> where = m.ring;
+  const std::vector<Vector2> outline = add_flag_outline(m.pts, m.flag, m.b, spacing);
+  where.insert(where.end(), outline.begin(), outline.end());
+  // flag points within h/4 of a cylinder point (near the root) would impose one velocity twice
+  const auto removed = m.pts.remove_close_points(where, 0.25 * o.fine_size, &std::cerr);
+  r.removed = removed[m.flag];
+  r.points = m.pts.size();
+  r.cylinder_points = m.pts.group_size(m.cylinder);
+  r.flag_points = m.pts.group_size(m.flag);
+  return m;
+}
+
+void print_model(const Result& r) {
+  char how[40];
+  if (r.newton) std::snprintf(how, sizeof how, "steady Newton");
+  else std::snprintf(how, sizeof how, "dt = %g s", r.dt);
+  std::printf("h = %g m, %s, grid shift (%g, %g) h: %lld unknowns (%d x %d elements), beam of %d elements, "
+              "%zu points (%zu cylinder, %zu flag, %zu removed)\n",
+              r.h, how, r.shift.x(), r.shift.y(), static_cast<long long>(r.unknowns), r.elements_x, r.elements_y,
+              r.beam_elements, r.points, r.cylinder_points, r.flag_points, r.removed);
+}
+
+// --steady: fluid, flag and multipliers by one Newton on the coupled steady system, from the
+// fluid at rest with the inflow at its full value (t = ramp_time) and the flag straight.
+Result run_steady(const Options& o, const std::filesystem::path& output) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Result r;
+  r.newton = true;
+  Model m = build_model(o, r);
+  print_model(r);
+  m.f.set_initial_state(ramp_time, Vector::Zero(m.f.num_velocity_dofs()), Vector::Zero(m.f.num_velocity_dofs()));
+  const coupling::SteadyFsiResult s = coupling::solve_steady_fsi(m.f, m.b, m.pts);
+  r.steady = true;
+  r.newton_iterations = s.iterations;
+  r.lu_seconds = s.factorisation_seconds;
+  r.constraint = s.residual.constraint;
+  r.change = s.residual.relative();
+  r.state.t = m.f.time();
+  r.state.tip = m.b.node_position(m.tip) - point_a_reference;
+  r.state.cylinder = s.force_on_body(m.pts, m.cylinder);
+  r.state.flag = s.force_on_body(m.pts, m.flag);
+  r.slip = largest_slip(m.f, {m.ring});
+  std::printf("  Newton residuals:");
+  for (const double x : s.history) std::printf(" %.1e", x);
+  std::printf("\n");
+  if (!output.empty()) {
+    std::filesystem::create_directories(output);
+    io::CsvWriter newton(output / "newton.csv", {"iteration", "relative_residual"});
+    newton.write_comment("Turek & Hron (2006) FSI1, coupling::solve_steady_fsi, h = " + std::to_string(r.h) + " m");
+    for (std::size_t k = 0; k < s.history.size(); ++k) newton.write_row({static_cast<double>(k), s.history[k]});
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+// Delta rho / (1 - rho) per quantity of the samples taken `per_second` apart (Result::tail).
+Eigen::Vector4d geometric_tail(const std::vector<Eigen::Vector4d>& samples, std::size_t per_second) {
+  Eigen::Vector4d tail = Eigen::Vector4d::Constant(std::numeric_limits<double>::infinity());
+  if (per_second == 0 || samples.size() <= 2 * per_second) return tail;
+  const Eigen::Vector4d& now = samples.back();
+  const Eigen::Vector4d& one = samples[samples.size() - 1 - per_second];
+  const Eigen::Vector4d& two = samples[samples.size() - 1 - 2 * per_second];
+  for (int i = 0; i < 4; ++i) {
+    const double d1 = std::abs(now[i] - one[i]), d0 = std::abs(one[i] - two[i]);
+    const double rho = d1 / d0;
+    if (rho < 1.0) tail[i] = d1 * rho / (1.0 - rho);
+  }
+  return tail;
+}
+
+Result run(const Options& o, const std::filesystem::path& output) {
+  if (o.newton) return run_steady(o, output);
+  const auto wall0 = std::chrono::steady_clock::now();
+  Result r;
   r.dt = o.dt > 0 ? o.dt : default_dt(o.fine_size);
   // Newmark with gamma = 1, beta = 1/2 (time::Newmark's default) for fluid and beam: dissipative,
   // first order. The steady state is the aim, and the damping of the beam's high modes (and of
   // the flag's first one, slowly) only shortens the way there.
   const time::Newmark integrator;
-  fluid::TaylorHoodFluid f = benchmark_fluid(o.fine_size, o.grid_shift);
+  Model m = build_model(o, r);
+  fluid::TaylorHoodFluid& f = m.f;
+  Structure& b = m.b;
+  coupling::ImmersedPointSet& pts = m.pts;
+  const auto cylinder = m.cylinder, flag = m.flag;
+  const Eigen::Index tip = m.tip;
   f.setup(integrator, r.dt);
   f.set_initial_state(0.0, Vector::Zero(f.num_velocity_dofs()), Vector::Zero(f.num_velocity_dofs()));
-  r.unknowns = f.num_dofs();
-  r.elements_x = f.grid().elements_x();
-  r.elements_y = f.grid().elements_y();
-
-  // Two points per element width (coupling/point_coupling.hpp), one beam node per point pair.
-  const double spacing = 0.5 * o.fine_size;
-  r.beam_elements = flag_intervals(spacing);
-  Structure b = Structure::straight(Vector2(flag_root(), cylinder_centre.y()), point_a_reference, r.beam_elements,
-                                    flag_section(o.stiffening));
-  b.set_support(0, beam::Support::clamped);
-  const Eigen::Index tip = b.node_count() - 1;
-
-  const Polyline ring = cylinder_outline(spacing);
-  coupling::ImmersedPointSet pts;
-  const auto cylinder = pts.add_prescribed(ring, coupling::at_rest());
-  const auto flag = pts.new_beam_group();
-  std::vector<Vector2> where = ring;
-  const std::vector<Vector2> outline = add_flag_outline(pts, flag, b, spacing);
-  where.insert(where.end(), outline.begin(), outline.end());
-  // flag points within h/4 of a cylinder point (near the root) would impose one velocity twice
-  const auto removed = pts.remove_close_points(where, 0.25 * o.fine_size, &std::cerr);
-  r.removed = removed[flag];
-  r.points = pts.size();
-  r.cylinder_points = pts.group_size(cylinder);
-  r.flag_points = pts.group_size(flag);
   coupling::CouplingOptions copt;
   copt.max_cached_columns = 0;  // the points move by less than an element: the same columns throughout
   coupling::LagrangeMultiplierCoupling lm(copt);
-
-  std::printf("h = %g m, dt = %g s, grid shift (%g, %g) h: %lld unknowns (%d x %d elements), beam of %d elements, "
-              "%zu points (%zu cylinder, %zu flag, %zu removed)\n",
-              r.h, r.dt, r.shift.x(), r.shift.y(), static_cast<long long>(r.unknowns), r.elements_x, r.elements_y, r.beam_elements, r.points,
-              r.cylinder_points, r.flag_points, r.removed);
+  print_model(r);
 
   std::unique_ptr<io::CsvWriter> history;
   if (!output.empty()) {
@@ -197,6 +281,7 @@ Result run(const Options& o, const std::filesystem::path& output) {
                            std::to_string(r.h) + " m, dt = " + std::to_string(r.dt) + " s");
   }
   SteadyWatch watch;  // drag, lift and u_y over the last unit of time
+  std::vector<Eigen::Vector4d> samples;  // u_x, u_y, drag, lift after every step
   double next_report = 1.0;
   for (std::size_t n = 0;; ++n) {
     const double t_n = static_cast<double>(n) * r.dt;
@@ -215,6 +300,7 @@ Result run(const Options& o, const std::filesystem::path& output) {
     if (history)
       history->write_row({s.t, s.tip.x(), s.tip.y(), T.x(), T.y(), s.cylinder.x(), s.cylinder.y(), s.flag.x(), s.flag.y()});
     r.change = watch.add(s.t, {T.x(), T.y(), s.tip.y()}, r.dt);
+    samples.emplace_back(s.tip.x(), s.tip.y(), T.x(), T.y());
     const double tol_t = 1e-9 * r.dt;
     if (s.t >= next_report - tol_t) {
       std::printf("  t = %5.1f s: u_x %.4e, u_y %.4e m, drag %.5f, lift %.5f N/m, change over the last second %.2e\n", s.t,
@@ -227,24 +313,33 @@ Result run(const Options& o, const std::filesystem::path& output) {
     }
     if (s.t >= o.max_time - tol_t) break;
   }
-  r.slip = largest_slip(f, {ring});
+  r.slip = largest_slip(f, {m.ring});
+  r.tail = geometric_tail(samples, static_cast<std::size_t>(std::lround(1.0 / r.dt)));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
 
 void print_result(const Result& r) {
   const Vector2 T = r.state.total();
-  std::printf("h = %g m: %lld unknowns, %zu points, %zu steps to t = %.2f s (%s, change %.1e over the last second), %.1f s wall\n",
-              r.h, static_cast<long long>(r.unknowns), r.points, r.steps, r.state.t, r.steady ? "steady" : "NOT steady",
-              r.change, r.seconds);
+  if (r.newton)
+    std::printf("h = %g m: %lld unknowns, %zu points, steady Newton: %d iterations to residual %.1e, %.1f s wall (%.1f s in LU)\n",
+                r.h, static_cast<long long>(r.unknowns), r.points, r.newton_iterations, r.change, r.seconds, r.lu_seconds);
+  else
+    std::printf("h = %g m: %lld unknowns, %zu points, %zu steps to t = %.2f s (%s, change %.1e over the last second), %.1f s wall\n",
+                r.h, static_cast<long long>(r.unknowns), r.points, r.steps, r.state.t, r.steady ? "steady" : "NOT steady",
+                r.change, r.seconds);
   std::printf("  point A: u_x %.4e m (published %.4e, error %+.1f %%), u_y %.4e m (published %.4e, error %+.2f %%)\n",
               r.state.tip.x(), reference_ux, 100 * r.ux_error(), r.state.tip.y(), reference_uy, 100 * r.uy_error());
   std::printf("  drag %.4f N/m (published %.3f, error %+.2f %%), lift %.4f N/m (published %.4f, error %+.2f %%)\n", T.x(),
               reference_drag, 100 * r.drag_error(), T.y(), reference_lift, 100 * r.lift_error());
-  std::printf("  cylinder (%.4f, %.4f), flag (%.4f, %.4f) N/m; largest Courant number %.2f, constraint residual %.1e, "
-              "at most %d Newton iterations per step\n",
-              r.state.cylinder.x(), r.state.cylinder.y(), r.state.flag.x(), r.state.flag.y(), r.courant, r.constraint,
-              r.max_iterations);
+  if (r.newton)
+    std::printf("  cylinder (%.4f, %.4f), flag (%.4f, %.4f) N/m; constraint residual %.1e\n", r.state.cylinder.x(),
+                r.state.cylinder.y(), r.state.flag.x(), r.state.flag.y(), r.constraint);
+  else
+    std::printf("  cylinder (%.4f, %.4f), flag (%.4f, %.4f) N/m; largest Courant number %.2f, constraint residual %.1e, "
+                "at most %d Newton iterations per step\n",
+                r.state.cylinder.x(), r.state.cylinder.y(), r.state.flag.x(), r.state.flag.y(), r.courant, r.constraint,
+                r.max_iterations);
   std::printf("  slip halfway between cylinder points up to %.3f U\n", r.slip);
 }
 
@@ -254,16 +349,16 @@ void write_summary(const std::filesystem::path& dir, const std::vector<Result>& 
   io::CsvWriter out(dir / "summary.csv",
                     {"h", "grid_shift_x", "grid_shift_y", "dt", "unknowns", "beam_elements", "points", "removed", "steps", "t_end", "steady", "u_x",
                      "u_x_error", "u_y", "u_y_error", "drag", "drag_error", "lift", "lift_error", "drag_cylinder",
-                     "lift_cylinder", "drag_flag", "lift_flag", "constraint", "wall_seconds"});
+                     "lift_cylinder", "drag_flag", "lift_flag", "constraint", "wall_seconds", "newton_iterations"});
   out.write_comment("Turek & Hron (2006) FSI1: published u_x 0.0227e-3 m, u_y 0.8209e-3 m, drag 14.295 N/m, "
-                    "lift 0.7638 N/m; errors relative");
+                    "lift 0.7638 N/m; errors relative; newton_iterations > 0: the steady Newton (steps 0), else the march");
   for (const Result& r : rows) {
     const Vector2 T = r.state.total();
     out.write_row({r.h, r.shift.x(), r.shift.y(), r.dt, static_cast<double>(r.unknowns), static_cast<double>(r.beam_elements),
                    static_cast<double>(r.points), static_cast<double>(r.removed), static_cast<double>(r.steps), r.state.t,
                    r.steady ? 1.0 : 0.0, r.state.tip.x(), r.ux_error(), r.state.tip.y(), r.uy_error(), T.x(),
                    r.drag_error(), T.y(), r.lift_error(), r.state.cylinder.x(), r.state.cylinder.y(), r.state.flag.x(),
-                   r.state.flag.y(), r.constraint, r.seconds});
+                   r.state.flag.y(), r.constraint, r.seconds, static_cast<double>(r.newton_iterations)});
   }
 }
 
@@ -286,10 +381,14 @@ void print_table(const std::vector<Result>& rows) {
 // flag's (1e-4 for a linear flag under the same load; the lift is not the same, see the results
 // page), and the drag, which hardly depends on a deflection of 0.2 % of the flag's length, must
 // stay within 1 % of the elastic flag's. The stiff flag's forces are CFD1's rigid flag on the same
-// grid (the results page compares them).
+// grid (the results page compares them). Between the two, the steady Newton (--steady) on the
+// same grid: converged in at most 10 iterations, its u_x, u_y, drag and lift within twice the
+// distance the march may still have to go (Result::tail: its change over the last second, carried
+// on geometrically at the ratio of the last two seconds' changes).
 int validate(const Options& base) {
   Checks check;
   Options o = base;
+  o.newton = false;  // the march, then the steady Newton beside it
   o.fine_size = 0.02;
   o.max_time = 30.0;
   const Result r = run(o, grid_folder(base.output, o.fine_size));
@@ -301,6 +400,24 @@ int validate(const Options& base) {
   check(r.state.tip.y() > 0 && std::abs(r.uy_error()) < 0.30, "u_y of point A upward and within 30 % of 0.8209e-3 m");
   check(std::abs(r.drag_error()) < 0.10, "drag within 10 % of 14.295 N/m");
   check(r.state.total().y() > 0 && r.state.total().y() < 2 * reference_lift, "lift positive and below twice 0.7638 N/m");
+  {
+    Options n = o;
+    n.newton = true;
+    const Result s = run(n, {});
+    print_result(s);
+    const Eigen::Vector4d march(r.state.tip.x(), r.state.tip.y(), r.state.total().x(), r.state.total().y());
+    const Eigen::Vector4d newton(s.state.tip.x(), s.state.tip.y(), s.state.total().x(), s.state.total().y());
+    const char* names[4] = {"u_x", "u_y", "drag", "lift"};
+    bool within = true;
+    for (int i = 0; i < 4; ++i) {
+      const double off = std::abs(newton[i] - march[i]);
+      std::printf("  %s: steady Newton %.9e, march %.9e: differ by %.1e relative, the march's tail %.1e\n", names[i], newton[i],
+                  march[i], off / std::abs(march[i]), r.tail[i] / std::abs(march[i]));
+      within = within && off <= 2.0 * r.tail[i];
+    }
+    check(s.steady && s.newton_iterations <= 10, "steady Newton converged in at most 10 iterations");
+    check(within, "steady Newton: u_x, u_y, drag and lift within twice the march's remaining tail of its end values");
+  }
   o.stiffening = 1e4;
   const Result stiff = run(o, {});
   print_result(stiff);
@@ -318,6 +435,9 @@ void print_help() {
   print_common_help();
   std::printf(
       "  --stiffen F     the flag's Young's modulus times F (default 1; 1e4 is nearly CFD1's rigid flag)\n"
+      "  --steady        the steady state by Newton on fluid, flag and multipliers together\n"
+      "                  (coupling::solve_steady_fsi; the default)\n"
+      "  --march         the steady state by marching in time (--dt, --max-time apply to it)\n"
       "  --study         the grids H = 0.02, 0.01, 0.005 m and their table\n"
       "  --output DIR    write history.csv (per grid in DIR/h<H> for --study and --validate) and summary.csv\n"
       "  --validate      H = 0.02 m, elastic and stiffened flag, with checks; exit code 0 when they pass\n");
@@ -329,6 +449,8 @@ Options parse(int argc, char** argv) {
   while (in.next()) {
     if (read_common_option(in, o)) continue;
     if (in.name() == "--stiffen") o.stiffening = in.number();
+    else if (in.argument() == "--steady") o.newton = true;
+    else if (in.argument() == "--march") o.newton = false;
     else throw InvalidParameter(in.argument() + ": unknown option (see --help)");
   }
   check_common_options(o);
