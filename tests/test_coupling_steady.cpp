@@ -7,8 +7,9 @@
 //   (1) the Newton matrix against central differences of the residual, column by column, for
 //       every beam and multiplier unknown and a sample of fluid unknowns, at an iterate away
 //       from the solution (lambda and d perturbed);
-//   (2) Newton's residuals fall quadratically: r_{k+1} <= C r_k^2 from the first iterate whose
-//       residual is below 1e-2, and the tolerance 1e-10 is met in at most 8 iterations;
+//   (2) Newton's residuals fall quadratically: r_{k+1} <= 10 r_k^2 from the first iterate whose
+//       residual is below 1e-2 (where the first iterations' compliance is dropped), and the
+//       tolerance 1e-10 is met in at most 8 iterations;
 //   (3) the steady state is the one the time march of LagrangeMultiplierCoupling settles to;
 //       the tolerance is the march's own distance from its end state, estimated from how fast it
 //       still changes (a geometric tail), times two;
