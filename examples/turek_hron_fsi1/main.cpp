@@ -364,13 +364,13 @@ void write_summary(const std::filesystem::path& dir, const std::vector<Result>& 
 
 void print_table(const std::vector<Result>& rows) {
   std::printf("\n| h (m) | unknowns | points | u_x (1e-3 m) | error | u_y (1e-3 m) | error | drag (N/m) | error | "
-              "lift (N/m) | error | steps | wall (s) |\n");
+              "lift (N/m) | error | steps (march) or Newton iterations | wall (s) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Result& r : rows)
     std::printf("| %g | %lld | %zu | %.4f | %+.1f %% | %.4f | %+.2f %% | %.4f | %+.2f %% | %.4f | %+.2f %% | %zu | %.0f |\n",
                 r.h, static_cast<long long>(r.unknowns), r.points, 1e3 * r.state.tip.x(), 100 * r.ux_error(),
                 1e3 * r.state.tip.y(), 100 * r.uy_error(), r.state.total().x(), 100 * r.drag_error(), r.state.total().y(),
-                100 * r.lift_error(), r.steps, r.seconds);
+                100 * r.lift_error(), r.newton ? static_cast<std::size_t>(r.newton_iterations) : r.steps, r.seconds);
 }
 
 // --validate: the coarse grid h = 0.02 m (about 12 s). It must reach the steady state (drag, lift
@@ -439,8 +439,10 @@ void print_help() {
       "                  (coupling::solve_steady_fsi; the default)\n"
       "  --march         the steady state by marching in time (--dt, --max-time apply to it)\n"
       "  --study         the grids H = 0.02, 0.01, 0.005 m and their table\n"
-      "  --output DIR    write history.csv (per grid in DIR/h<H> for --study and --validate) and summary.csv\n"
-      "  --validate      H = 0.02 m, elastic and stiffened flag, with checks; exit code 0 when they pass\n");
+      "  --output DIR    write newton.csv, or history.csv with --march (per grid in DIR/h<H> for --study and\n"
+      "                  --validate), and summary.csv\n"
+      "  --validate      H = 0.02 m: the elastic flag marched and by the Newton, the stiffened flag marched,\n"
+      "                  with checks; exit code 0 when they pass\n");
 }
 
 Options parse(int argc, char** argv) {
