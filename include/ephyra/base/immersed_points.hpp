@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -90,6 +91,67 @@ template <class Beam>
     v += omega * Vector2(-r.y(), r.x());
   }
   return v;
+}
+
+/// \brief Whether x lies inside the closed polygon `outline` (vertices in order, the last joined
+/// to the first; either orientation), by the crossing number of a ray in +x.
+[[nodiscard]] inline bool inside_outline(const std::vector<Vector2>& outline, const Vector2& x) {
+  bool inside = false;
+  const std::size_t n = outline.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vector2& a = outline[i];
+    const Vector2& b = outline[j];
+    if ((a.y() > x.y()) != (b.y() > x.y()) && x.x() < a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+  }
+  return inside;
+}
+
+/// \brief Distance from x to the closed polygon `outline` (its edges, the last vertex joined to the first).
+[[nodiscard]] inline double distance_to_outline(const std::vector<Vector2>& outline, const Vector2& x) {
+  double d2 = std::numeric_limits<double>::infinity();
+  const std::size_t n = outline.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vector2 e = outline[i] - outline[j];
+    const double len2 = e.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((x - outline[j]).dot(e) / len2, 0.0, 1.0) : 0.0;
+    d2 = std::min(d2, (x - outline[j] - t * e).squaredNorm());
+  }
+  return std::sqrt(d2);
+}
+
+/// \brief Points filling the inside of a closed outline, for a closed body whose enclosed fluid
+/// should be held too (collocation on the outline alone lets fluid pass between its points): the
+/// nodes of a square lattice of `spacing`, through the outline's vertex centroid, that lie
+/// inside the outline and at least `margin` from it (so that they keep clear of the outline's
+/// own points). Add them to the body's group with its outline; a spacing of one fluid element
+/// keeps them within what the velocity space can honour (one point per element against the
+/// element's four velocity nodes of its own). Returns them row by row (y, then x, ascending).
+/// \throws InvalidParameter for fewer than three vertices or a spacing or margin that is not
+///         finite and > 0 (margin >= 0).
+[[nodiscard]] inline std::vector<Vector2> fill_closed_outline(const std::vector<Vector2>& outline, double spacing,
+                                                              double margin) {
+  require_at_least("fill_closed_outline.vertices", static_cast<long long>(outline.size()), 3);
+  require_positive("fill_closed_outline.spacing", spacing, "m");
+  require_non_negative("fill_closed_outline.margin", margin, "m");
+  Vector2 centroid = Vector2::Zero(), lo = outline.front(), hi = outline.front();
+  for (const Vector2& v : outline) {
+    require_finite("fill_closed_outline.vertex.x", v.x(), "m");
+    require_finite("fill_closed_outline.vertex.y", v.y(), "m");
+    centroid += v;
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  centroid /= static_cast<double>(outline.size());
+  const auto first = [&](double low, double c) { return static_cast<long long>(std::floor((low - c) / spacing)); };
+  const auto last = [&](double high, double c) { return static_cast<long long>(std::ceil((high - c) / spacing)); };
+  std::vector<Vector2> out;
+  for (long long j = first(lo.y(), centroid.y()); j <= last(hi.y(), centroid.y()); ++j)
+    for (long long i = first(lo.x(), centroid.x()); i <= last(hi.x(), centroid.x()); ++i) {
+      const Vector2 x = centroid + spacing * Vector2(static_cast<double>(i), static_cast<double>(j));
+      if (inside_outline(outline, x) && distance_to_outline(outline, x) >= margin) out.push_back(x);
+    }
+  return out;
 }
 
 /// \brief An ordered set of immersed points in groups (one rigid body, one beam, ...).

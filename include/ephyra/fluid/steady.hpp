@@ -6,6 +6,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "ephyra/errors.hpp"
@@ -62,16 +63,109 @@ struct SteadyAccess {
 
 }  // namespace detail
 
-/// \brief Steady flow in the grid frame (frame velocity w held, boundary data and body force at
-/// fluid.time()) by Newton's method on the full nonlinear system, from the current level as the
-/// first iterate; the system is reassembled and LU-factorised per iteration. On convergence the
-/// steady field becomes the current level (du/dt = 0). Returns the iterations used; throws
-/// SolverFailure if Newton does not converge in options.max_iterations.
+/// \brief Linear constraints on the velocity for a steady solve with multipliers: sample points
+/// X_q, where the velocity is interpolated (velocity_stencil), and rows
+///     sum_q w_rq u_c(X_q) = value_r        (one velocity component c per row),
+/// each held by a multiplier lambda_r that enters the momentum equations as the force
+/// sum_r w_rq lambda_r e_c at X_q (force per unit depth ON the fluid, N/m; the transpose of the
+/// row). Point collocation (add_point: u(X) = V, two rows of one term) is the steady
+/// counterpart of coupling::LagrangeMultiplierCoupling; a row of several terms pairs the
+/// velocity with a weight along a curve (an L2 or mortar-type pairing, coupling::ring_l2_pairing).
+struct VelocityConstraints {
+  struct Term {
+    std::size_t point = 0;  ///< index into points
+    double weight = 0;
+  };
+  struct Row {
+    int component = 0;  ///< 0: u_x, 1: u_y
+    std::vector<Term> terms;
+    double value = 0;   ///< the prescribed value of the weighted sum (m/s, times the weights' unit)
+  };
+  std::vector<Vector2> points;
+  std::vector<Row> rows;
+
+  /// \brief Adds a sample point; returns its index.
+  std::size_t add_sample(const Vector2& x) {
+    points.push_back(x);
+    return points.size() - 1;
+  }
+  /// \brief Collocation u(X) = V: one sample and two rows (x, then y).
+  void add_point(const Vector2& x, const Vector2& velocity = Vector2::Zero()) {
+    const std::size_t q = add_sample(x);
+    rows.push_back(Row{0, {Term{q, 1.0}}, velocity.x()});
+    rows.push_back(Row{1, {Term{q, 1.0}}, velocity.y()});
+  }
+  /// \brief An L2 (mortar-type) pairing of u = V along a closed curve, instead of collocation at
+  /// points: `samples` equally spaced along the curve in order (sample j at parameter
+  /// (j + 1/2) / N of the closed curve, N = samples.size()), and `nodes` multipliers whose shape
+  /// functions psi_k are the periodic piecewise-linear hats at the parameters k / nodes. Row
+  /// (k, c) is the psi_k-weighted mean of u_c - V_c by the midpoint rule on the samples,
+  ///     sum_j psi_k(s_j) u_c(X_j) / sum_j psi_k(s_j) = V_c,
+  /// so each multiplier is a force (N/m) like a collocation point's, spread over the curve between
+  /// its neighbours; the sample points carry the force to the fluid. Velocity is held on the
+  /// average between the nodes as well as at them, which collocation leaves free. Returns the
+  /// index of the first sample.
+  /// \throws InvalidParameter unless nodes >= 3 and N is a multiple of nodes.
+  std::size_t add_curve_pairing(const std::vector<Vector2>& samples, std::size_t nodes,
+                                const Vector2& velocity = Vector2::Zero()) {
+    const std::size_t n = samples.size();
+    if (nodes < 3 || n % nodes != 0)
+      throw InvalidParameter("steady.constraints.curve_pairing: " + std::to_string(n) + " samples, " + std::to_string(nodes) +
+                             " nodes: need nodes >= 3 and a whole number of samples per node interval");
+    const std::size_t first = points.size();
+    for (const Vector2& x : samples) add_sample(x);
+    const std::size_t per = n / nodes;
+    const std::size_t row0 = rows.size();
+    for (std::size_t k = 0; k < nodes; ++k) {
+      rows.push_back(Row{0, {}, velocity.x()});
+      rows.push_back(Row{1, {}, velocity.y()});
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      // sample j lies in node interval k = j / per, at a fraction t of it
+      const std::size_t k = j / per;
+      const double t = (static_cast<double>(j % per) + 0.5) / static_cast<double>(per);
+      const std::size_t nodes_of[2] = {k, (k + 1) % nodes};
+      const double hat[2] = {1.0 - t, t};
+      for (int a = 0; a < 2; ++a)
+        for (int c = 0; c < 2; ++c)
+          rows[row0 + 2 * nodes_of[a] + static_cast<std::size_t>(c)].terms.push_back(Term{first + j, hat[a]});
+    }
+    for (std::size_t r = row0; r < rows.size(); ++r) {
+      double sum = 0;
+      for (const Term& term : rows[r].terms) sum += term.weight;
+      for (Term& term : rows[r].terms) term.weight /= sum;
+    }
+    return first;
+  }
+};
+
+/// \brief What a constrained steady solve returns.
+struct ConstrainedSteadyResult {
+  int iterations = 0;
+  Vector multipliers;                 ///< lambda_r, one per row
+  std::vector<Vector2> point_forces;  ///< force ON the fluid at each sample point (N/m): sum_r w_rq lambda_r e_c
+  double constraint_residual = 0;     ///< max_r |sum_q w_rq u_c(X_q) - value_r| of the converged field
+  /// \brief Sum of the point forces of samples [first, last): the force on the fluid (N/m).
+  [[nodiscard]] Vector2 force_on_fluid(std::size_t first, std::size_t last) const {
+    Vector2 f = Vector2::Zero();
+    for (std::size_t q = first; q < last && q < point_forces.size(); ++q) f += point_forces[q];
+    return f;
+  }
+};
+
+namespace detail {
+
+// Newton on the steady system, with (c != nullptr) the rows of c held by multipliers: the
+// unknowns [u, p / s, lambda / s_c], the constraint rows scaled by s_c (the largest viscous
+// diagonal) so that they weigh like the momentum rows. Without constraints the matrices and
+// the iteration are those of the unconstrained solve.
 template <ConvectionMode Mode>
-int solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const SteadySolveOptions& opt = {}) {
+int solve_steady_impl(BasicTaylorHoodFluid<Mode>& fluid, const VelocityConstraints* c, const SteadySolveOptions& opt,
+                      ConstrainedSteadyResult* out) {
   using Access = detail::SteadyAccess;
   opt.validate();
   const index_type nv = fluid.num_velocity_dofs(), np = fluid.num_pressure_dofs(), n = fluid.num_dofs();
+  const index_type m = c == nullptr ? 0 : static_cast<index_type>(c->rows.size());
   const auto& constraints = Access::constraints(fluid);
   const int nex = fluid.grid().elements_x(), ney = fluid.grid().elements_y();
   std::vector<Triplet> base;
@@ -83,41 +177,79 @@ int solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const SteadySolveOptions& op
   for (auto& t : base) {
     if (t.row() >= nv || t.col() >= nv) t = Triplet(t.row(), t.col(), s * t.value());
   }
+  // the constraint rows as (row, velocity dof, weight), the stencils merged per row
+  std::vector<Triplet> rows;
+  Vector values = Vector::Zero(m);
+  if (c != nullptr) {
+    std::vector<VelocityStencil> stencils;
+    stencils.reserve(c->points.size());
+    for (const Vector2& x : c->points) stencils.push_back(fluid.velocity_stencil(x));
+    for (index_type r = 0; r < m; ++r) {
+      const auto& row = c->rows[static_cast<std::size_t>(r)];
+      if (row.component != 0 && row.component != 1)
+        throw InvalidParameter("steady.constraints.rows[" + std::to_string(r) + "].component: must be 0 or 1");
+      values[r] = row.value;
+      for (const auto& term : row.terms) {
+        if (term.point >= stencils.size())
+          throw InvalidParameter("steady.constraints.rows[" + std::to_string(r) + "]: sample index out of range");
+        const VelocityStencil& st = stencils[term.point];
+        for (std::size_t k = 0; k < 9; ++k) {
+          const index_type dof = row.component == 0 ? st.dof_x[k] : st.dof_y[k];
+          rows.emplace_back(static_cast<int>(r), static_cast<int>(dof), term.weight * st.weight[k]);
+        }
+      }
+    }
+  }
+  SparseMatrix p_rows(m, nv);
+  p_rows.setFromTriplets(rows.begin(), rows.end());  // duplicates summed
+  const double sc = max_diag;
   SparseMatrix k_full(n, n);
   k_full.setFromTriplets(base.begin(), base.end());
-  Vector x = Vector::Zero(n);
+  Vector x = Vector::Zero(n + m);
   x.head(nv) = fluid.velocity();
-  x.tail(np) = fluid.pressure() / s;
-  Vector values(static_cast<index_type>(constraints.size()));
-  Access::constraint_values(fluid, fluid.time(), values);
-  for (std::size_t c = 0; c < constraints.size(); ++c) x[constraints[c].dof] = values[static_cast<index_type>(c)];
+  x.segment(nv, np) = fluid.pressure() / s;
+  Vector bc_values(static_cast<index_type>(constraints.size()));
+  Access::constraint_values(fluid, fluid.time(), bc_values);
+  for (std::size_t k = 0; k < constraints.size(); ++k) x[constraints[k].dof] = bc_values[static_cast<index_type>(k)];
   Vector force = Vector::Zero(n);
   Vector none = Vector::Zero(nv);
-  Vector residual(n);
+  Vector residual(n + m);
   Eigen::SparseLU<SparseMatrix> lu;
   std::vector<Triplet> trip;
   for (int it = 1; it <= opt.max_iterations; ++it) {
-    // R = K x + N(u) - F (the explicit terms add -N + F into `force`)
+    // R = K x + N(u) - F - P^T lambda (the explicit terms add -N + F into `force`), and the
+    // constraint rows s_c (P u - values)
     force.setZero();
     const Vector u = x.head(nv);
     Access::explicit_terms(fluid, u, none, fluid.time(), force);
-    residual.noalias() = k_full * x;
-    residual -= force;
-    for (const auto& c : constraints) residual[c.dof] = 0.0;
+    residual.head(n).noalias() = k_full * x.head(n);
+    residual.head(n) -= force;
+    if (m > 0) {
+      residual.head(nv).noalias() -= sc * (p_rows.transpose() * x.tail(m));
+      residual.tail(m).noalias() = sc * (p_rows * u - values);
+    }
+    for (const auto& k : constraints) residual[k.dof] = 0.0;
     trip = base;
     if constexpr (BasicTaylorHoodFluid<Mode>::has_convection) Access::convection_jacobian(fluid, u, trip);
     std::vector<Triplet> filtered;
-    filtered.reserve(trip.size());
+    filtered.reserve(trip.size() + 2 * rows.size());
     for (const auto& t : trip) {
       if (!fluid.is_constrained(t.row()) && !fluid.is_constrained(t.col())) filtered.push_back(t);
     }
-    for (const auto& c : constraints) filtered.emplace_back(static_cast<int>(c.dof), static_cast<int>(c.dof), 1.0);
-    SparseMatrix jac(n, n);
+    for (const auto& t : rows) {
+      if (fluid.is_constrained(t.col())) continue;  // a known value: its term stays in the residual
+      filtered.emplace_back(static_cast<int>(n) + t.row(), t.col(), sc * t.value());
+      filtered.emplace_back(t.col(), static_cast<int>(n) + t.row(), -sc * t.value());
+    }
+    for (const auto& k : constraints) filtered.emplace_back(static_cast<int>(k.dof), static_cast<int>(k.dof), 1.0);
+    SparseMatrix jac(n + m, n + m);
     jac.setFromTriplets(filtered.begin(), filtered.end());
     if (it == 1) lu.analyzePattern(jac);  // the pattern is the same every iteration
     lu.factorize(jac);
     if (lu.info() != Eigen::Success)
-      throw SolverFailure("fluid::solve_steady: LU failed", fluid.time(), static_cast<std::size_t>(it), residual.norm());
+      throw SolverFailure(m > 0 ? "fluid::solve_steady: LU failed (constraints that the velocity space cannot honour?)"
+                                : "fluid::solve_steady: LU failed",
+                          fluid.time(), static_cast<std::size_t>(it), residual.norm());
     const Vector delta = lu.solve(-residual);
     x += delta;
     const double change = delta.head(nv).lpNorm<Eigen::Infinity>();
@@ -125,12 +257,51 @@ int solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const SteadySolveOptions& op
     if (!x.allFinite())
       throw SolverFailure("fluid::solve_steady: non-finite iterate", fluid.time(), static_cast<std::size_t>(it), change);
     if (change <= opt.tolerance * scale) {
-      Access::set_steady_level(fluid, x, s);
+      Access::set_steady_level(fluid, x.head(n), s);
+      if (out != nullptr) {
+        out->iterations = it;
+        out->multipliers = sc * x.tail(m);
+        out->point_forces.assign(c == nullptr ? 0 : c->points.size(), Vector2::Zero());
+        out->constraint_residual = m > 0 ? (p_rows * x.head(nv) - values).lpNorm<Eigen::Infinity>() : 0.0;
+        for (index_type r = 0; r < m; ++r) {
+          const auto& row = c->rows[static_cast<std::size_t>(r)];
+          for (const auto& term : row.terms)
+            out->point_forces[term.point][row.component] += term.weight * out->multipliers[r];
+        }
+      }
       return it;
     }
   }
   throw SolverFailure("fluid::solve_steady: Newton did not converge", fluid.time(),
                       static_cast<std::size_t>(opt.max_iterations), residual.norm());
+}
+
+}  // namespace detail
+
+/// \brief Steady flow in the grid frame (frame velocity w held, boundary data and body force at
+/// fluid.time()) by Newton's method on the full nonlinear system, from the current level as the
+/// first iterate; the system is reassembled and LU-factorised per iteration. On convergence the
+/// steady field becomes the current level (du/dt = 0). Returns the iterations used; throws
+/// SolverFailure if Newton does not converge in options.max_iterations.
+template <ConvectionMode Mode>
+int solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const SteadySolveOptions& opt = {}) {
+  return detail::solve_steady_impl(fluid, nullptr, opt, nullptr);
+}
+
+/// \brief The same with the velocity constraints `c` held by multipliers (VelocityConstraints):
+/// the steady state a coupling::LagrangeMultiplierCoupling of points at rest marches toward,
+/// in a handful of Newton iterations instead of thousands of steps. Each iteration factorises
+/// the whole system (fluid and multipliers) by sparse LU: the constraints must be independent
+/// on the velocity space (for collocation, at most about two points per element width along a
+/// curve, and fewer per element than its velocity nodes inside a region), else the LU fails
+/// (SolverFailure). Returns the iterations, the multipliers, the force of each sample point on
+/// the fluid and the constraint residual of the converged field.
+template <ConvectionMode Mode>
+ConstrainedSteadyResult solve_steady(BasicTaylorHoodFluid<Mode>& fluid, const VelocityConstraints& c,
+                                     const SteadySolveOptions& opt = {}) {
+  ConstrainedSteadyResult r;
+  detail::solve_steady_impl(fluid, &c, opt, &r);
+  return r;
 }
 
 }  // namespace ephyra::fluid
