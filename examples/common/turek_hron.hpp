@@ -14,6 +14,7 @@
 #include <exception>
 #include <filesystem>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "command_line.hpp"
@@ -52,31 +53,48 @@ inline Vector2 inflow(double y, double t) {
 // (h = 0.01 m with dt = 0.01 s fails at t = 3.7 s); the steady state does not depend on dt.
 inline double default_dt(double h) { return 0.5 * h; }
 
-// Node lines: uniform spacing h in the box [0.1, 0.74] x [0.1, 0.3] m around cylinder and flag,
-// growing by 1.15 per element outside it up to 8 h (at most 0.1 m). For h = 0.02 / k the box holds
-// whole elements of exactly h, element lines pass through the cylinder's centre and the flag's
-// free end, and velocity node lines through both sides of the flag. `shift` moves the box by
-// shift h (the body's position against the grid lines).
-inline fluid::RectilinearGrid benchmark_grid(double h, const Vector2& shift) {
+// A channel [0, length] x [0, channel_height] with a box [x0, x1] x [y0, y1] of uniform spacing
+// around the body (the same cylinder in both benchmarks that use these programs: Turek & Hron's
+// with its flag, and the DFG test of Schaefer & Turek 1996 without).
+struct ChannelBox {
+  double length, x0, x1, y0, y1;  // m
+};
+
+// Node lines: uniform spacing h in the box, growing by 1.15 per element outside it up to 8 h
+// (at most 0.1 m). `shift` moves the box by shift h (the body's position against the grid lines).
+inline fluid::RectilinearGrid channel_grid(const ChannelBox& box, double h, const Vector2& shift) {
   const double coarse = std::min(8 * h, 0.1), dx = shift.x() * h, dy = shift.y() * h;
-  fluid::GradedLineParameters gx{0.0, channel_length, 0.1 + dx, 0.74 + dx, h, coarse, 1.15};
-  fluid::GradedLineParameters gy{0.0, channel_height, 0.1 + dy, 0.3 + dy, h, coarse, 1.15};
+  fluid::GradedLineParameters gx{0.0, box.length, box.x0 + dx, box.x1 + dx, h, coarse, 1.15};
+  fluid::GradedLineParameters gy{0.0, channel_height, box.y0 + dy, box.y1 + dy, h, coarse, 1.15};
   return fluid::RectilinearGrid(fluid::graded_lines(gx), fluid::graded_lines(gy));
 }
 
-// The benchmark's fluid on that grid: no slip on the walls, the ramped parabola in, traction free
-// out; rho = 1000 kg/m^3, mu = 1 Pa s. Its convective guard stops a step that goes unstable with
+// Turek & Hron's grid: the box [0.1, 0.74] x [0.1, 0.3] m around cylinder and flag. For h = 0.02 / k
+// it holds whole elements of exactly h, element lines pass through the cylinder's centre and
+// the flag's free end, and velocity node lines through both sides of the flag.
+inline fluid::RectilinearGrid benchmark_grid(double h, const Vector2& shift) {
+  return channel_grid(ChannelBox{channel_length, 0.1, 0.74, 0.1, 0.3}, h, shift);
+}
+
+// A channel fluid on `grid`: no slip on the walls, `inflow` in, traction free out; density rho
+// and kinematic viscosity 1e-3 m^2/s. Its convective guard stops a step that goes unstable with
 // a message rather than letting it overflow. Not yet set up for a time step.
-inline fluid::TaylorHoodFluid benchmark_fluid(double h, const Vector2& shift) {
+inline fluid::TaylorHoodFluid channel_fluid(fluid::RectilinearGrid grid, double density, fluid::VelocityFunction inflow) {
   fluid::BoundaryConditions bc;
   bc.bottom = bc.top = fluid::BoundaryCondition::no_slip();
-  bc.left = fluid::BoundaryCondition::velocity([](double, double y, double t, const Vector2&) { return inflow(y, t); });
+  bc.left = fluid::BoundaryCondition::velocity(std::move(inflow));
   bc.right = fluid::BoundaryCondition::traction_free();
   fluid::TaylorHoodParameters par;
-  par.density = fluid_density;
-  par.viscosity = fluid_density * kinematic_viscosity;
+  par.density = density;
+  par.viscosity = density * kinematic_viscosity;
   par.convective_limit = 1.0;  // stop loudly, with the step, rather than overflow
-  return fluid::TaylorHoodFluid(benchmark_grid(h, shift), bc, par);
+  return fluid::TaylorHoodFluid(std::move(grid), bc, par);
+}
+
+// Turek & Hron's fluid: the ramped parabola in, rho = 1000 kg/m^3, mu = 1 Pa s.
+inline fluid::TaylorHoodFluid benchmark_fluid(double h, const Vector2& shift) {
+  return channel_fluid(benchmark_grid(h, shift), fluid_density,
+                       [](double, double y, double t, const Vector2&) { return inflow(y, t); });
 }
 
 // x where the flag's sides meet the circle.
@@ -90,12 +108,21 @@ inline double flag_root() {
 // flag's upper side), and the flag's lower side, upper side and free end (the root, on the circle,
 // is left to the cylinder's points).
 using Polyline = std::vector<Vector2>;
-inline Polyline cylinder_outline(double spacing) {
-  const int n = static_cast<int>(std::ceil(2 * std::numbers::pi * cylinder_radius / spacing));
+// n points on the cylinder's circle at the angles 2 pi (k + 1/2) / n, counter-clockwise.
+inline Polyline circle_points(int n) {
   Polyline p;
   for (int k = 0; k < n; ++k) {
     const double a = 2 * std::numbers::pi * (k + 0.5) / n;
-    const Vector2 x = cylinder_centre + cylinder_radius * Vector2(std::cos(a), std::sin(a));
+    p.push_back(cylinder_centre + cylinder_radius * Vector2(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
+// Points spaced about `spacing` on the circle: n = ceil(2 pi r / spacing) of them.
+inline int circle_count(double spacing) { return static_cast<int>(std::ceil(2 * std::numbers::pi * cylinder_radius / spacing)); }
+inline Polyline circle_outline(double spacing) { return circle_points(circle_count(spacing)); }
+inline Polyline cylinder_outline(double spacing) {
+  Polyline p;
+  for (const Vector2& x : circle_outline(spacing)) {
     const bool under_flag = x.x() > cylinder_centre.x() && x.y() > flag_low && x.y() < flag_high;
     if (!under_flag) p.push_back(x);
   }
@@ -246,10 +273,11 @@ struct ProgramParts {
   void (*print_result)(const Result&);
   void (*print_table)(const std::vector<Result>&);
   void (*write_summary)(const std::filesystem::path& dir, const std::vector<Result>& rows);
+  std::vector<double> study_sizes;  // the element sizes h of --study (m), coarsest first
 };
 
-// main() of a benchmark program: --help, --validate, --study (the grids h = 0.02, 0.01 and
-// 0.005 m, each grid's output in DIR/h<h>) or one run. Exit code 0 when every run reached the
+// main() of a benchmark program: --help, --validate, --study (the grids of study_sizes, each
+// grid's output in DIR/h<h>) or one run. Exit code 0 when every run reached the
 // steady state (or the checks passed), 1 when not or on an error, 2 for bad options.
 template <class Options, class Result>
 int program_main(const ProgramParts<Options, Result>& p, int argc, char** argv) {
@@ -269,7 +297,7 @@ int program_main(const ProgramParts<Options, Result>& p, int argc, char** argv) 
     if (o.validate) return p.validate(o);
     std::vector<Result> rows;
     if (o.study) {
-      for (double h : {0.02, 0.01, 0.005}) {
+      for (double h : p.study_sizes) {
         Options one = o;
         one.fine_size = h;
         rows.push_back(p.run(one, grid_folder(o.output, h)));

@@ -342,6 +342,6 @@ int main(int argc, char** argv) {
   return ephyra::examples::turek_hron::program_main(
       ephyra::examples::turek_hron::ProgramParts<Options, Result>{
           "turek_hron_fsi1", parse, print_help, validate, run, [](const Result& r) { return r.steady; }, print_result, print_table,
-          write_summary},
+          write_summary, {0.02, 0.01, 0.005}},
       argc, argv);
 }
