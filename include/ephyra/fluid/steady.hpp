@@ -1,6 +1,8 @@
 // fluid::solve_steady: the steady flow of a Taylor–Hood fluid (fluid/taylor_hood.hpp) in its
 // grid frame, by Newton's method on the full nonlinear system. For steady problems (the
-// verification flows of the tests), not the time loop.
+// verification flows of the tests), not the time loop; with fluid::VelocityConstraints, also the
+// steady state of bodies at rest held by multipliers (the steady counterpart of
+// coupling::LagrangeMultiplierCoupling: examples/dfg_cylinder).
 #pragma once
 
 #include <Eigen/SparseLU>
@@ -70,7 +72,7 @@ struct SteadyAccess {
 /// sum_r w_rq lambda_r e_c at X_q (force per unit depth ON the fluid, N/m; the transpose of the
 /// row). Point collocation (add_point: u(X) = V, two rows of one term) is the steady
 /// counterpart of coupling::LagrangeMultiplierCoupling; a row of several terms pairs the
-/// velocity with a weight along a curve (an L2 or mortar-type pairing, coupling::ring_l2_pairing).
+/// velocity with a weight along a curve (an L2 or mortar-type pairing, add_curve_pairing).
 struct VelocityConstraints {
   struct Term {
     std::size_t point = 0;  ///< index into points
