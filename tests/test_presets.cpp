@@ -8,6 +8,7 @@
 // no-slip wall vertical_proximity below the start, and it reaches channel_travel higher.
 // ctest-labels: unit
 #include <cmath>
+#include <type_traits>
 
 #include "check.hpp"
 #include "ephyra/presets/jellyfishbot.hpp"
@@ -64,5 +65,27 @@ int main() {
   EPHYRA_CHECK_NEAR(top[0], reference.domain_height - reference.vertical_proximity, 1e-15);
   EPHYRA_CHECK_NEAR(top[1], top[0], 1e-15);
   EPHYRA_CHECK_NEAR(top[2] - top[0], reference.channel_travel, 1e-15);
+  // the profiles: paper restores the paper's discretisation over a changed p; fast is generalized-alpha,
+  // which presets::jellyfishbot(p) refuses by name (its swimmer is another type) and with_integrator hands on
+  {
+    const presets::JellyfishbotParameters d;
+    presets::JellyfishbotParameters q;
+    presets::make_coarse(q);
+    q.newmark_gamma = 0.5;
+    presets::make_paper(q);
+    EPHYRA_CHECK(q.beam_elements == d.beam_elements && q.time_step == d.time_step && q.fluid_fine_size == d.fluid_fine_size &&
+                 q.fluid_coarse_size == d.fluid_coarse_size && q.fluid_growth == d.fluid_growth &&
+                 q.newmark_gamma == d.newmark_gamma && q.integrator == presets::TimeIntegrator::newmark);
+    presets::JellyfishbotParameters f;
+    presets::make_fast(f);
+    f.validate();
+    EPHYRA_CHECK(f.integrator == presets::TimeIntegrator::generalized_alpha && f.time_step == 2 * d.time_step &&
+                 f.fluid_fine_size < d.fluid_coarse_size && f.fluid_fine_size > d.fluid_fine_size);
+    EPHYRA_CHECK(test::throws_with<InvalidParameter>([&] { (void)presets::jellyfishbot(f); }, "jellyfishbot.integrator"));
+    const bool alpha = presets::with_integrator(f, [](auto i) { return std::is_same_v<decltype(i), time::GeneralizedAlpha>; });
+    const bool newmark = presets::with_integrator(d, [](auto i) { return std::is_same_v<decltype(i), time::Newmark>; });
+    EPHYRA_CHECK(alpha && newmark);
+    EPHYRA_CHECK(presets::integrator_name(f) == "generalized-alpha rho_inf = 0.8");
+  }
   return ephyra::test::report();
 }

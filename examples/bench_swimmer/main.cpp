@@ -406,9 +406,10 @@ int accuracy_table(long cycles, double reference) {
     std::cout << std::setprecision(4) << "| " << row.name << " | " << row.parameters.beam_elements << " | "
               << row.parameters.time_step * 1e3 << " | " << row.parameters.fluid_fine_size * 1e3 << " | " << r.unknowns
               << " | " << presets::integrator_name(row.parameters) << " | " << r.speed * 1e3 << " | " << std::showpos
-              << std::setprecision(2) << 100 * (r.speed - c_ref) / c_ref << " %" << std::noshowpos << " | "
-              << r.full_solves_per_step << " | " << std::setprecision(1) << r.cpu << " | " << r.wall << " | "
-              << std::setprecision(3) << static_cast<double>(cycles) / paper.actuation_frequency / r.wall << " |\n";
+              << std::fixed << std::setprecision(2) << 100 * (r.speed - c_ref) / c_ref << " %" << std::noshowpos
+              << " | " << r.full_solves_per_step << " | " << std::setprecision(1) << r.cpu << " | " << r.wall << " | "
+              << std::setprecision(4) << static_cast<double>(cycles) / paper.actuation_frequency / r.wall << " |\n"
+              << std::defaultfloat;
   }
   if (reference > 0) std::cout << "reference c = " << reference * 1e3 << " mm/s (--reference-speed)\n";
   std::cout << "targets, 10 cycles on one core: paper <= 60 s, fast <= 10 s within 1 %, real time (simulated / wall >= 1)\n";
