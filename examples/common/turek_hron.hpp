@@ -13,13 +13,18 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <iostream>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "command_line.hpp"
+#include "ephyra/beam.hpp"
+#include "ephyra/coupling.hpp"
 #include "ephyra/errors.hpp"
-
 #include "ephyra/fluid.hpp"
+#include "ephyra/io.hpp"
 #include "ephyra/types.hpp"
 
 namespace ephyra::examples::turek_hron {
@@ -38,11 +43,11 @@ constexpr double mean_inflow = 0.2;        // U (m/s): Re = U 2r / nu = 20
 constexpr double ramp_time = 2.0;          // the inflow's smooth start (s)
 
 // Parabolic inflow of mean U, u(0, y) = 1.5 U y (H - y) / (H/2)^2, ramped by (1 - cos(pi t / 2)) / 2
-// for t < 2 s.
+// for t < 2 s. U is CFD1's and FSI1's 0.2 m/s unless given (FSI2: 1 m/s).
 inline double ramp(double t) { return t < ramp_time ? 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_time)) : 1.0; }
-inline Vector2 inflow(double y, double t) {
+inline Vector2 inflow(double y, double t, double mean = mean_inflow) {
   const double half = 0.5 * channel_height;
-  return Vector2(ramp(t) * 1.5 * mean_inflow * y * (channel_height - y) / (half * half), 0.0);
+  return Vector2(ramp(t) * 1.5 * mean * y * (channel_height - y) / (half * half), 0.0);
 }
 
 // ---- the discrete model -------------------------------------------------------------------
@@ -64,18 +69,20 @@ inline fluid::RectilinearGrid benchmark_grid(double h, const Vector2& shift) {
   return fluid::RectilinearGrid(fluid::graded_lines(gx), fluid::graded_lines(gy));
 }
 
-// The benchmark's fluid on that grid: no slip on the walls, the ramped parabola in, traction free
-// out; rho = 1000 kg/m^3, mu = 1 Pa s. Its convective guard stops a step that goes unstable with
-// a message rather than letting it overflow. Not yet set up for a time step.
-inline fluid::TaylorHoodFluid benchmark_fluid(double h, const Vector2& shift) {
+// The benchmark's fluid on that grid: no slip on the walls, the ramped parabola of mean `mean` in,
+// traction free out; rho = 1000 kg/m^3, mu = 1 Pa s. Its convective guard (at `convective_limit`,
+// TaylorHoodParameters) stops a step that goes unstable with a message rather than letting it
+// overflow. Not yet set up for a time step.
+inline fluid::TaylorHoodFluid benchmark_fluid(double h, const Vector2& shift, double mean = mean_inflow,
+                                              double convective_limit = 1.0) {
   fluid::BoundaryConditions bc;
   bc.bottom = bc.top = fluid::BoundaryCondition::no_slip();
-  bc.left = fluid::BoundaryCondition::velocity([](double, double y, double t, const Vector2&) { return inflow(y, t); });
+  bc.left = fluid::BoundaryCondition::velocity([mean](double, double y, double t, const Vector2&) { return inflow(y, t, mean); });
   bc.right = fluid::BoundaryCondition::traction_free();
   fluid::TaylorHoodParameters par;
   par.density = fluid_density;
   par.viscosity = fluid_density * kinematic_viscosity;
-  par.convective_limit = 1.0;  // stop loudly, with the step, rather than overflow
+  par.convective_limit = convective_limit;  // stop loudly, with the step, rather than overflow
   return fluid::TaylorHoodFluid(benchmark_grid(h, shift), bc, par);
 }
 
@@ -127,15 +134,195 @@ inline std::vector<Polyline> flag_outline(double spacing) {
 }
 
 // The largest |u| / U halfway between neighbouring points of the polylines (the slip of the
-// fluid between the collocation points of a body at rest).
+// fluid between the collocation points of a body at rest), U the mean inflow.
 template <class Fluid>
-double largest_slip(const Fluid& f, const std::vector<Polyline>& outline) {
+double largest_slip(const Fluid& f, const std::vector<Polyline>& outline, double mean = mean_inflow) {
   double worst = 0;
   for (const Polyline& line : outline)
     for (std::size_t k = 0; k + 1 < line.size(); ++k)
-      worst = std::max(worst, f.interpolate_velocity(0.5 * (line[k] + line[k + 1])).norm() / mean_inflow);
+      worst = std::max(worst, f.interpolate_velocity(0.5 * (line[k] + line[k + 1])).norm() / mean);
   return worst;
 }
+
+// ---- the elastic flag of the FSI tests ------------------------------------------------------
+
+// The flag as a corotational beam along its centreline y = 0.2 m, from the root on the circle to
+// point A, the centre of its free end (initially (0.6, 0.2) m), whose displacement is measured.
+using FlagStructure = beam::BeamStructure<beam::CorotationalBeam>;
+inline const Vector2 point_a_reference{flag_end, cylinder_centre.y()};
+
+// The flag's material (Turek & Hron 2006, the tables of the FSI tests): density rho_s, Poisson's
+// ratio nu_s and shear modulus mu_s, so E = 2 mu_s (1 + nu_s).
+struct FlagMaterial {
+  double density = 1000.0;       // kg/m^3
+  double poissons_ratio = 0.4;
+  double shear_modulus = 0.5e6;  // Pa
+  [[nodiscard]] double youngs_modulus() const { return 2 * shear_modulus * (1 + poissons_ratio); }
+};
+
+// The flag's cross-section per metre of depth, with the Young's modulus times `stiffening`: a
+// plate long out of plane, so plane strain (beam_section.hpp).
+inline beam::BeamSection flag_section(const FlagMaterial& m, double stiffening = 1.0) {
+  beam::BeamSection s;
+  s.thickness = flag_high - flag_low;
+  s.depth = 1.0;  // per metre of depth, like the fluid's forces
+  s.density = m.density;
+  s.youngs_modulus = stiffening * m.youngs_modulus();
+  s.plane = beam::PlaneState::strain;
+  s.poissons_ratio = m.poissons_ratio;
+  return s;
+}
+
+// The flag's outline as solved points on the beam (nodes 0 ... n along y = 0.2): a point on each
+// face, at offset (0, -+t/2), at nodes 1 ... n, and the free end's points at node n between them;
+// in the reference configuration these are CFD1's flag points (flag_outline). The root, on the
+// circle, is left to the cylinder's points. Returns the reference positions, in the order added.
+inline std::vector<Vector2> add_flag_outline(coupling::ImmersedPointSet& pts, std::size_t group,
+                                             const FlagStructure& b, double spacing) {
+  const Eigen::Index n = b.node_count() - 1;
+  const double c = cylinder_centre.y();
+  std::vector<Vector2> where;
+  const auto add = [&](Eigen::Index node, double y) {
+    const Vector2 offset(0.0, y - c);
+    pts.add_beam_point(group, node, node, 0.0, offset);
+    where.push_back(b.reference_position(node) + offset);
+  };
+  for (const double side : {flag_low, flag_high})
+    for (Eigen::Index k = 1; k <= n; ++k) add(k, side);
+  const int m = end_intervals(spacing);
+  for (int k = 1; k < m; ++k) add(n, flag_low + (flag_high - flag_low) * k / m);
+  return where;
+}
+
+// The body of an FSI test on the grid of element size h: the beam (one element per h/2, clamped
+// at the root) and ONE immersed point set of two groups, the cylinder's circle as prescribed points
+// at rest and the flag's outline as solved points that turn with the beam's cross-sections.
+struct FlagBody {
+  FlagStructure beam;
+  coupling::ImmersedPointSet points;
+  Polyline ring;                 // the cylinder's points
+  std::size_t cylinder = 0, flag = 0;  // the two groups
+  std::size_t removed = 0;       // flag points dropped for lying close to a cylinder point
+  int beam_elements = 0;
+  Eigen::Index tip = 0;          // point A's node
+};
+
+inline FlagBody flag_body(double h, const beam::BeamSection& section) {
+  // Two points per element width (coupling/point_coupling.hpp), one beam node per point pair.
+  const double spacing = 0.5 * h;
+  const int elements = flag_intervals(spacing);
+  FlagBody body{FlagStructure::straight(Vector2(flag_root(), cylinder_centre.y()), point_a_reference, elements, section),
+                {}, cylinder_outline(spacing), 0, 0, 0, elements, 0};
+  body.beam.set_support(0, beam::Support::clamped);
+  body.tip = body.beam.node_count() - 1;
+  body.cylinder = body.points.add_prescribed(body.ring, coupling::at_rest());
+  body.flag = body.points.new_beam_group();
+  std::vector<Vector2> where = body.ring;
+  const std::vector<Vector2> outline = add_flag_outline(body.points, body.flag, body.beam, spacing);
+  where.insert(where.end(), outline.begin(), outline.end());
+  // flag points within h/4 of a cylinder point (near the root) would impose one velocity twice
+  body.removed = body.points.remove_close_points(where, 0.25 * h, &std::cerr)[body.flag];
+  return body;
+}
+
+// Point A's displacement and the force of the fluid on the two parts of the body at time t.
+struct FlagState {
+  double t = 0;
+  Vector2 tip = Vector2::Zero();  // displacement of point A (m)
+  Vector2 cylinder = Vector2::Zero();
+  Vector2 flag = Vector2::Zero();
+  [[nodiscard]] Vector2 total() const { return cylinder + flag; }
+};
+
+// What a run of an FSI test did, beside its results: the discretisation and the solver's extremes.
+struct FlagRunStats {
+  double h = 0, dt = 0;
+  Vector2 shift = Vector2::Zero();
+  index_type unknowns = 0;
+  int elements_x = 0, elements_y = 0;
+  int beam_elements = 0;
+  std::size_t points = 0, cylinder_points = 0, flag_points = 0, removed = 0;
+  std::size_t steps = 0;
+  int max_iterations = 0;   // most Newton iterations of a coupled step
+  double courant = 0;       // largest U dt / h_min seen
+  double constraint = 0;    // largest relative |u(X_i) - V_i| of the steps
+};
+
+// One FSI run: the benchmark fluid of mean inflow `mean` on the grid of h (moved by `shift` h),
+// the flag's body, the coupler, and (when `output` is given) output/history.csv, a row per step:
+// t, point A's displacement, drag and lift of the whole body and of its parts. `test` names the
+// test in the file's comment. The fluid and the beam are integrated with `integrator`.
+template <class Integrator>
+class FlagRun {
+ public:
+  FlagRun(const char* test, double h, const Vector2& shift, double mean, double convective_limit,
+          const beam::BeamSection& section, const Integrator& integrator, double dt,
+          const coupling::CouplingOptions& options, const std::filesystem::path& output)
+      : m_integrator(integrator),
+        m_fluid(benchmark_fluid(h, shift, mean, convective_limit)),
+        m_body(flag_body(h, section)),
+        m_coupler(options) {
+    m_fluid.setup(m_integrator, dt);
+    m_fluid.set_initial_state(0.0, Vector::Zero(m_fluid.num_velocity_dofs()), Vector::Zero(m_fluid.num_velocity_dofs()));
+    m_stats.h = h;
+    m_stats.shift = shift;
+    m_stats.dt = dt;
+    m_stats.unknowns = m_fluid.num_dofs();
+    m_stats.elements_x = m_fluid.grid().elements_x();
+    m_stats.elements_y = m_fluid.grid().elements_y();
+    m_stats.beam_elements = m_body.beam_elements;
+    m_stats.removed = m_body.removed;
+    m_stats.points = m_body.points.size();
+    m_stats.cylinder_points = m_body.points.group_size(m_body.cylinder);
+    m_stats.flag_points = m_body.points.group_size(m_body.flag);
+    const FlagRunStats& r = m_stats;
+    std::printf("h = %g m, dt = %g s, grid shift (%g, %g) h: %lld unknowns (%d x %d elements), beam of %d elements, "
+                "%zu points (%zu cylinder, %zu flag, %zu removed)\n",
+                r.h, r.dt, r.shift.x(), r.shift.y(), static_cast<long long>(r.unknowns), r.elements_x, r.elements_y,
+                r.beam_elements, r.points, r.cylinder_points, r.flag_points, r.removed);
+    if (!output.empty()) {
+      std::filesystem::create_directories(output);
+      m_history = std::make_unique<io::CsvWriter>(
+          output / "history.csv", std::vector<std::string>{"t", "u_x", "u_y", "drag", "lift", "drag_cylinder",
+                                                           "lift_cylinder", "drag_flag", "lift_flag"});
+      m_history->write_comment("Turek & Hron (2006) " + std::string(test) +
+                               ": displacement of point A (m), forces of the fluid on the body (N/m), h = " +
+                               std::to_string(r.h) + " m, dt = " + std::to_string(r.dt) + " s");
+    }
+  }
+
+  // One coupled step from t_n = n dt (n the steps taken so far); returns the state at t_n + dt.
+  FlagState step() {
+    const double dt = m_stats.dt;
+    const double t_n = static_cast<double>(m_stats.steps) * dt;
+    const auto& d = m_coupler.step(m_fluid, m_body.beam, m_integrator, m_body.points, t_n, dt);
+    m_stats.constraint = std::max(m_stats.constraint, d.relative_constraint_residual);
+    m_stats.max_iterations = std::max(m_stats.max_iterations, d.iterations);
+    FlagState s;
+    s.t = t_n + dt;
+    s.tip = m_body.beam.node_position(m_body.tip) - point_a_reference;
+    s.cylinder = m_coupler.force_on_body(m_body.points, m_body.cylinder);
+    s.flag = m_coupler.force_on_body(m_body.points, m_body.flag);
+    const Vector2 T = s.total();
+    ++m_stats.steps;
+    m_stats.courant = std::max(m_stats.courant, m_fluid.convective_numbers().courant);
+    if (m_history)
+      m_history->write_row({s.t, s.tip.x(), s.tip.y(), T.x(), T.y(), s.cylinder.x(), s.cylinder.y(), s.flag.x(), s.flag.y()});
+    return s;
+  }
+
+  [[nodiscard]] const FlagRunStats& stats() const { return m_stats; }
+  [[nodiscard]] const fluid::TaylorHoodFluid& fluid() const { return m_fluid; }
+  [[nodiscard]] const FlagBody& body() const { return m_body; }
+
+ private:
+  Integrator m_integrator;
+  fluid::TaylorHoodFluid m_fluid;
+  FlagBody m_body;
+  coupling::LagrangeMultiplierCoupling m_coupler;
+  FlagRunStats m_stats;
+  std::unique_ptr<io::CsvWriter> m_history;
+};
 
 // The steady state, reached by marching: the largest change, relative to its present value, of
 // each monitored quantity (drag, lift, ...) over the last unit of time (1 s). 1 until a whole
@@ -165,6 +352,143 @@ class SteadyWatch {
   };
   std::deque<Sample> m_window;
   double m_change = 1;
+};
+
+// The periodic state of a transient test (FSI2, FSI3), reached by marching: the cycles of a signal
+// (values[0], u_y of point A) from one of its maxima to the next. A maximum counts once the signal
+// fell `swing` below it, and the next one only after the signal rose `swing` above the minimum
+// between them, so wiggles smaller than `swing` make no cycles; the time of a maximum is that of
+// the parabola through the largest sample and its neighbours. For each cycle: its period and the
+// signal's amplitude, (max - min) / 2. The other values are recorded along for window().
+class PeriodicWatch {
+ public:
+  explicit PeriodicWatch(double swing) : m_swing(swing) {}
+
+  struct Cycle {
+    double start = 0, period = 0;  // s
+    double amplitude = 0;          // of the signal
+  };
+  // Mean, amplitude (max - min) / 2 and frequency of each quantity over whole cycles; the
+  // frequency is the harmonic of the signal's fundamental (cycles / duration) that carries the
+  // quantity's largest Fourier coefficient over the window (u_x and drag at twice the fundamental).
+  struct Window {
+    double start = 0, end = 0;     // s
+    int cycles = 0;
+    double fundamental = 0;        // Hz
+    std::vector<double> mean, amplitude, frequency;
+  };
+
+  // Records the sample (t, values); true when it completed a cycle.
+  bool add(double t, const std::vector<double>& values) {
+    if (m_values.empty()) m_values.resize(values.size());
+    m_t.push_back(t);
+    for (std::size_t q = 0; q < values.size(); ++q) m_values[q].push_back(values[q]);
+    const std::vector<double>& y = m_values[0];
+    const std::size_t i = m_t.size() - 1;
+    bool completed = false;
+    if (m_rising) {
+      if (y[i] > y[m_extreme]) m_extreme = i;
+      else if (y[i] < y[m_extreme] - m_swing) {
+        completed = add_maximum(m_extreme);
+        m_rising = false;
+        m_extreme = i;
+      }
+    } else {
+      if (y[i] < y[m_extreme]) m_extreme = i;
+      else if (y[i] > y[m_extreme] + m_swing) {
+        m_rising = true;
+        m_extreme = i;
+      }
+    }
+    return completed;
+  }
+
+  [[nodiscard]] const std::vector<Cycle>& cycles() const { return m_cycles; }
+
+  // Whether the last `count` cycles agree with each one before them in period and amplitude to
+  // `tolerance`, relative.
+  [[nodiscard]] bool settled(int count, double tolerance) const {
+    const auto n = static_cast<int>(m_cycles.size());
+    if (n < count + 1) return false;
+    for (int k = n - count; k < n; ++k) {
+      const Cycle &a = m_cycles[static_cast<std::size_t>(k - 1)], &b = m_cycles[static_cast<std::size_t>(k)];
+      if (std::abs(b.period - a.period) > tolerance * b.period || std::abs(b.amplitude - a.amplitude) > tolerance * b.amplitude)
+        return false;
+    }
+    return true;
+  }
+
+  // The statistics over the last `count` cycles (fewer when fewer are complete; none: empty).
+  [[nodiscard]] Window window(int count) const {
+    Window w;
+    const int n = std::min(count, static_cast<int>(m_cycles.size()));
+    if (n < 1) return w;
+    const Maximum& a = m_maxima[m_maxima.size() - 1 - static_cast<std::size_t>(n)];
+    const Maximum& b = m_maxima.back();
+    w.start = a.t;
+    w.end = b.t;
+    w.cycles = n;
+    w.fundamental = n / (b.t - a.t);
+    const std::size_t i0 = a.index, i1 = b.index;
+    const double span = m_t[i1] - m_t[i0];
+    for (const std::vector<double>& v : m_values) {
+      double integral = 0, hi = v[i0], lo = v[i0];
+      for (std::size_t i = i0 + 1; i <= i1; ++i) {
+        integral += 0.5 * (v[i] + v[i - 1]) * (m_t[i] - m_t[i - 1]);
+        hi = std::max(hi, v[i]);
+        lo = std::min(lo, v[i]);
+      }
+      const double mean = integral / span;
+      int best = 1;
+      double best_size = -1;
+      for (int m = 1; m <= 4 * n; ++m) {  // harmonics m / n of the fundamental
+        const double omega = 2 * std::numbers::pi * m / span;
+        double c = 0, s = 0;
+        for (std::size_t i = i0 + 1; i <= i1; ++i) {
+          const double dt = m_t[i] - m_t[i - 1], tm = 0.5 * (m_t[i] + m_t[i - 1]) - m_t[i0];
+          const double f = 0.5 * (v[i] + v[i - 1]) - mean;
+          c += f * std::cos(omega * tm) * dt;
+          s += f * std::sin(omega * tm) * dt;
+        }
+        if (c * c + s * s > best_size) best_size = c * c + s * s, best = m;
+      }
+      w.mean.push_back(mean);
+      w.amplitude.push_back(0.5 * (hi - lo));
+      w.frequency.push_back(w.fundamental * best / n);
+    }
+    return w;
+  }
+
+ private:
+  struct Maximum {
+    double t;           // of the parabola's vertex
+    std::size_t index;  // of the largest sample
+  };
+
+  // Records the maximum at sample k; true when it closes a cycle.
+  bool add_maximum(std::size_t k) {
+    const std::vector<double>& y = m_values[0];
+    double t = m_t[k];
+    if (k > 0 && k + 1 < m_t.size()) {
+      const double curvature = y[k - 1] - 2 * y[k] + y[k + 1];
+      if (curvature < 0) t += 0.5 * (y[k - 1] - y[k + 1]) / curvature * 0.5 * (m_t[k + 1] - m_t[k - 1]);
+    }
+    m_maxima.push_back({t, k});
+    if (m_maxima.size() < 2) return false;
+    const Maximum& a = m_maxima[m_maxima.size() - 2];
+    const auto [lo, hi] = std::minmax_element(y.begin() + static_cast<std::ptrdiff_t>(a.index),
+                                              y.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+    m_cycles.push_back({a.t, t - a.t, 0.5 * (*hi - *lo)});
+    return true;
+  }
+
+  double m_swing;
+  bool m_rising = true;
+  std::size_t m_extreme = 0;  // the sample of the largest (rising) or smallest (falling) value so far
+  std::vector<double> m_t;
+  std::vector<std::vector<double>> m_values;
+  std::vector<Maximum> m_maxima;
+  std::vector<Cycle> m_cycles;
 };
 
 // DIR/h<h> for one grid of a study (empty when `dir` is).

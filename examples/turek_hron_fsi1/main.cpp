@@ -28,15 +28,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "../common/command_line.hpp"
 #include "../common/turek_hron.hpp"
-#include "ephyra/beam.hpp"
-#include "ephyra/coupling.hpp"
 #include "ephyra/errors.hpp"
 #include "ephyra/fluid.hpp"
 #include "ephyra/io.hpp"
@@ -46,14 +42,10 @@ namespace {
 
 using namespace ephyra;
 using namespace examples::turek_hron;  // the domain, fluid, grid and outline of the benchmark
-using Structure = beam::BeamStructure<beam::CorotationalBeam>;
 
 // The flag's material in FSI1 (Turek & Hron 2006): rho_s = 1000 kg/m^3, nu_s = 0.4,
 // mu_s = 0.5e6 Pa, so E = 2 mu_s (1 + nu_s) = 1.4e6 Pa.
-constexpr double solid_density = 1000.0;
-constexpr double solid_poisson = 0.4;
-constexpr double solid_shear_modulus = 0.5e6;
-constexpr double solid_youngs_modulus = 2 * solid_shear_modulus * (1 + solid_poisson);
+constexpr FlagMaterial solid{1000.0, 0.4, 0.5e6};
 
 // Published FSI1 values: Turek & Hron (2006), table "Results for FSI1" (finite elements on grids
 // fitted to the deforming body, the values of their finest level): the displacement of point A,
@@ -62,18 +54,6 @@ constexpr double reference_ux = 0.0227e-3;   // m
 constexpr double reference_uy = 0.8209e-3;   // m
 constexpr double reference_drag = 14.295;    // N/m
 constexpr double reference_lift = 0.7638;    // N/m
-const Vector2 point_a_reference{flag_end, cylinder_centre.y()};
-
-beam::BeamSection flag_section(double stiffening) {
-  beam::BeamSection s;
-  s.thickness = flag_high - flag_low;
-  s.depth = 1.0;  // per metre of depth, like the fluid's forces
-  s.density = solid_density;
-  s.youngs_modulus = stiffening * solid_youngs_modulus;
-  s.plane = beam::PlaneState::strain;  // the flag is a plate long out of plane (beam_section.hpp)
-  s.poissons_ratio = solid_poisson;
-  return s;
-}
 
 struct Options {
   double fine_size = 0.01;     // h: element size in the box around the body (m)
@@ -88,30 +68,14 @@ struct Options {
   bool help = false;
 };
 
-struct State {
-  double t = 0;
-  Vector2 tip = Vector2::Zero();  // displacement of point A (m)
-  Vector2 cylinder = Vector2::Zero();
-  Vector2 flag = Vector2::Zero();
-  [[nodiscard]] Vector2 total() const { return cylinder + flag; }
-};
+using State = FlagState;
 
-struct Result {
-  double h = 0, dt = 0;
-  Vector2 shift = Vector2::Zero();
-  index_type unknowns = 0;
-  int elements_x = 0, elements_y = 0;
-  int beam_elements = 0;
-  std::size_t points = 0, cylinder_points = 0, flag_points = 0, removed = 0;
+struct Result : FlagRunStats {
   State state{};
   double change = 1;    // largest relative change of drag, lift or u_y over the last unit of time
   bool steady = false;
   double seconds = 0;   // wall time
-  std::size_t steps = 0;
-  int max_iterations = 0;   // most Newton iterations of a coupled step
-  double courant = 0;       // largest U dt / h_min seen
-  double constraint = 0;    // largest relative |u(X_i) - V_i| of the steps
-  double slip = 0;          // largest |u| / U halfway between neighbouring cylinder points, at the end
+  double slip = 0;      // largest |u| / U halfway between neighbouring cylinder points, at the end
 
   [[nodiscard]] double ux_error() const { return (state.tip.x() - reference_ux) / reference_ux; }
   [[nodiscard]] double uy_error() const { return (state.tip.y() - reference_uy) / reference_uy; }
@@ -119,103 +83,25 @@ struct Result {
   [[nodiscard]] double lift_error() const { return (state.total().y() - reference_lift) / reference_lift; }
 };
 
-// The flag's outline as solved points on the beam (nodes 0 ... n along y = 0.2): a point on each
-// face, at offset (0, -+t/2), at nodes 1 ... n, and the free end's points at node n between them;
-// in the reference configuration these are CFD1's flag points (flag_outline). The root, on the
-// circle, is left to the cylinder's points. Returns the reference positions, in the order added.
-std::vector<Vector2> add_flag_outline(coupling::ImmersedPointSet& pts, std::size_t group, const Structure& b,
-                                      double spacing) {
-  const Eigen::Index n = b.node_count() - 1;
-  const double c = cylinder_centre.y();
-  std::vector<Vector2> where;
-  const auto add = [&](Eigen::Index node, double y) {
-    const Vector2 offset(0.0, y - c);
-    pts.add_beam_point(group, node, node, 0.0, offset);
-    where.push_back(b.reference_position(node) + offset);
-  };
-  for (const double side : {flag_low, flag_high})
-    for (Eigen::Index k = 1; k <= n; ++k) add(k, side);
-  const int m = end_intervals(spacing);
-  for (int k = 1; k < m; ++k) add(n, flag_low + (flag_high - flag_low) * k / m);
-  return where;
-}
-
 Result run(const Options& o, const std::filesystem::path& output) {
   const auto wall0 = std::chrono::steady_clock::now();
   Result r;
-  r.h = o.fine_size;
-  r.shift = o.grid_shift;
-  r.dt = o.dt > 0 ? o.dt : default_dt(o.fine_size);
   // Newmark with gamma = 1, beta = 1/2 (time::Newmark's default) for fluid and beam: dissipative,
   // first order. The steady state is the aim, and the damping of the beam's high modes (and of
   // the flag's first one, slowly) only shortens the way there.
-  const time::Newmark integrator;
-  fluid::TaylorHoodFluid f = benchmark_fluid(o.fine_size, o.grid_shift);
-  f.setup(integrator, r.dt);
-  f.set_initial_state(0.0, Vector::Zero(f.num_velocity_dofs()), Vector::Zero(f.num_velocity_dofs()));
-  r.unknowns = f.num_dofs();
-  r.elements_x = f.grid().elements_x();
-  r.elements_y = f.grid().elements_y();
-
-  // Two points per element width (coupling/point_coupling.hpp), one beam node per point pair.
-  const double spacing = 0.5 * o.fine_size;
-  r.beam_elements = flag_intervals(spacing);
-  Structure b = Structure::straight(Vector2(flag_root(), cylinder_centre.y()), point_a_reference, r.beam_elements,
-                                    flag_section(o.stiffening));
-  b.set_support(0, beam::Support::clamped);
-  const Eigen::Index tip = b.node_count() - 1;
-
-  const Polyline ring = cylinder_outline(spacing);
-  coupling::ImmersedPointSet pts;
-  const auto cylinder = pts.add_prescribed(ring, coupling::at_rest());
-  const auto flag = pts.new_beam_group();
-  std::vector<Vector2> where = ring;
-  const std::vector<Vector2> outline = add_flag_outline(pts, flag, b, spacing);
-  where.insert(where.end(), outline.begin(), outline.end());
-  // flag points within h/4 of a cylinder point (near the root) would impose one velocity twice
-  const auto removed = pts.remove_close_points(where, 0.25 * o.fine_size, &std::cerr);
-  r.removed = removed[flag];
-  r.points = pts.size();
-  r.cylinder_points = pts.group_size(cylinder);
-  r.flag_points = pts.group_size(flag);
   coupling::CouplingOptions copt;
   copt.max_cached_columns = 0;  // the points move by less than an element: the same columns throughout
-  coupling::LagrangeMultiplierCoupling lm(copt);
-
-  std::printf("h = %g m, dt = %g s, grid shift (%g, %g) h: %lld unknowns (%d x %d elements), beam of %d elements, "
-              "%zu points (%zu cylinder, %zu flag, %zu removed)\n",
-              r.h, r.dt, r.shift.x(), r.shift.y(), static_cast<long long>(r.unknowns), r.elements_x, r.elements_y, r.beam_elements, r.points,
-              r.cylinder_points, r.flag_points, r.removed);
-
-  std::unique_ptr<io::CsvWriter> history;
-  if (!output.empty()) {
-    std::filesystem::create_directories(output);
-    history = std::make_unique<io::CsvWriter>(
-        output / "history.csv", std::vector<std::string>{"t", "u_x", "u_y", "drag", "lift", "drag_cylinder",
-                                                         "lift_cylinder", "drag_flag", "lift_flag"});
-    history->write_comment("Turek & Hron (2006) FSI1: displacement of point A (m), forces of the fluid on the body (N/m), h = " +
-                           std::to_string(r.h) + " m, dt = " + std::to_string(r.dt) + " s");
-  }
+  FlagRun<time::Newmark> sim("FSI1", o.fine_size, o.grid_shift, mean_inflow, 1.0, flag_section(solid, o.stiffening),
+                             time::Newmark{}, o.dt > 0 ? o.dt : default_dt(o.fine_size), copt, output);
   SteadyWatch watch;  // drag, lift and u_y over the last unit of time
   double next_report = 1.0;
-  for (std::size_t n = 0;; ++n) {
-    const double t_n = static_cast<double>(n) * r.dt;
-    const auto& d = lm.step(f, b, integrator, pts, t_n, r.dt);
-    r.constraint = std::max(r.constraint, d.relative_constraint_residual);
-    r.max_iterations = std::max(r.max_iterations, d.iterations);
-    State s;
-    s.t = t_n + r.dt;
-    s.tip = b.node_position(tip) - point_a_reference;
-    s.cylinder = lm.force_on_body(pts, cylinder);
-    s.flag = lm.force_on_body(pts, flag);
+  const double dt = sim.stats().dt;
+  for (;;) {
+    const State s = sim.step();
     const Vector2 T = s.total();
     r.state = s;
-    r.steps = n + 1;
-    r.courant = std::max(r.courant, f.convective_numbers().courant);
-    if (history)
-      history->write_row({s.t, s.tip.x(), s.tip.y(), T.x(), T.y(), s.cylinder.x(), s.cylinder.y(), s.flag.x(), s.flag.y()});
-    r.change = watch.add(s.t, {T.x(), T.y(), s.tip.y()}, r.dt);
-    const double tol_t = 1e-9 * r.dt;
+    r.change = watch.add(s.t, {T.x(), T.y(), s.tip.y()}, dt);
+    const double tol_t = 1e-9 * dt;
     if (s.t >= next_report - tol_t) {
       std::printf("  t = %5.1f s: u_x %.4e, u_y %.4e m, drag %.5f, lift %.5f N/m, change over the last second %.2e\n", s.t,
                   s.tip.x(), s.tip.y(), T.x(), T.y(), r.change);
@@ -227,7 +113,8 @@ Result run(const Options& o, const std::filesystem::path& output) {
     }
     if (s.t >= o.max_time - tol_t) break;
   }
-  r.slip = largest_slip(f, {ring});
+  static_cast<FlagRunStats&>(r) = sim.stats();
+  r.slip = largest_slip(sim.fluid(), {sim.body().ring});
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
