@@ -225,6 +225,35 @@ inline FlagBody flag_body(double h, const beam::BeamSection& section) {
   return body;
 }
 
+// The state of the flag `from` (another grid's beam of the same flag) on the nodes of `to`: at each
+// of `to`'s nodes, at its reference arc length, the position by the cubic (Hermite) curve through
+// the neighbouring nodes of `from` with their cross-sections' directions as tangents, the
+// rotation, velocity and acceleration linearly between them; and `from`'s time.
+inline void interpolate_flag(const FlagStructure& from, FlagStructure& to) {
+  Vector d = to.configuration(), v = to.velocity(), a = to.acceleration();
+  const Eigen::Index last = from.node_count() - 1;
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < to.node_count(); ++i) {
+    const double s = to.reference_arc_length(i);
+    while (k + 1 < last && from.reference_arc_length(k + 1) < s) ++k;
+    const double s0 = from.reference_arc_length(k), l = from.reference_arc_length(k + 1) - s0;
+    const double x = std::clamp((s - s0) / l, 0.0, 1.0);
+    const Vector2 p0 = from.node_position(k), p1 = from.node_position(k + 1);
+    const double r0 = from.node_rotation(k), r1 = from.node_rotation(k + 1);
+    const Vector2 t0(std::cos(r0), std::sin(r0)), t1(std::cos(r1), std::sin(r1));
+    const double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x), h01 = x * x * (3 - 2 * x),
+                 h11 = x * x * (x - 1);
+    d.segment<2>(3 * i) = h00 * p0 + h10 * l * t0 + h01 * p1 + h11 * l * t1;
+    d(3 * i + 2) = (1 - x) * r0 + x * r1;
+    v.segment<3>(3 * i) = (1 - x) * from.velocity().segment<3>(3 * k) + x * from.velocity().segment<3>(3 * (k + 1));
+    a.segment<3>(3 * i) = (1 - x) * from.acceleration().segment<3>(3 * k) + x * from.acceleration().segment<3>(3 * (k + 1));
+  }
+  to.set_configuration(d);
+  to.set_velocity(v);
+  to.set_acceleration(a);
+  to.set_time(from.time());
+}
+
 // Point A's displacement and the force of the fluid on the two parts of the body at time t.
 struct FlagState {
   double t = 0;
@@ -291,10 +320,24 @@ class FlagRun {
     }
   }
 
-  // One coupled step from t_n = n dt (n the steps taken so far); returns the state at t_n + dt.
+  // Continues from where `other` (a run of the same test on another grid) stands: its fluid's
+  // state interpolated onto this grid (fluid::transfer_state), its flag's onto this flag's nodes
+  // (interpolate_flag); this run's steps go on from its time.
+  template <class Other>
+  void continue_from(const Other& other) {
+    fluid::transfer_state(other.fluid(), m_fluid);
+    interpolate_flag(other.body().beam, m_body.beam);
+    m_start = other.time();
+  }
+
+  // The time reached (s).
+  [[nodiscard]] double time() const { return m_start + static_cast<double>(m_stats.steps) * m_stats.dt; }
+
+  // One coupled step from t_n = t_0 + n dt (n the steps taken so far, t_0 the start: 0, or the
+  // time continued from); returns the state at t_n + dt.
   FlagState step() {
     const double dt = m_stats.dt;
-    const double t_n = static_cast<double>(m_stats.steps) * dt;
+    const double t_n = time();
     const auto& d = m_coupler.step(m_fluid, m_body.beam, m_integrator, m_body.points, t_n, dt);
     m_stats.constraint = std::max(m_stats.constraint, d.relative_constraint_residual);
     m_stats.max_iterations = std::max(m_stats.max_iterations, d.iterations);
@@ -321,6 +364,7 @@ class FlagRun {
   FlagBody m_body;
   coupling::LagrangeMultiplierCoupling m_coupler;
   FlagRunStats m_stats;
+  double m_start = 0;
   std::unique_ptr<io::CsvWriter> m_history;
 };
 
