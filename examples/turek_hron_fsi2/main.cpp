@@ -76,7 +76,7 @@ struct Options {
   double rho_infinity = 0.8;   // of time::GeneralizedAlpha
   double newmark_gamma = 0;    // > 0: Newmark with this gamma and beta = gamma / 2 instead
   double convective_limit = fsi2_convective_limit;  // the fluid's convective guard (0: off)
-  double start_from = 0;       // > 0: run this coarser grid (h, m) to its periodic state first and continue from there
+  double start_from = 0;       // > 0: run this coarser grid (h, m; its own dt) to its periodic state first and continue from there
   Vector2 grid_shift = Vector2::Zero();  // the refined box moved by this many h in x and in y
   std::filesystem::path output{};
   bool study = false;
@@ -159,17 +159,16 @@ Result run_with(const Options& o, const Integrator& integrator, const std::strin
   // elements they visit are kept (a few thousand; no limit) and reused every cycle.
   coupling::CouplingOptions copt;
   copt.max_cached_columns = 0;
-  const auto dt = [&](double h) { return o.dt > 0 && o.start_from == 0 ? o.dt : fsi2_dt(h); };
-  const auto make = [&](double h, const std::filesystem::path& out) {
+  const auto make = [&](double h, double dt, const std::filesystem::path& out) {
     return std::make_unique<FlagRun<Integrator>>("FSI2", h, o.grid_shift, fsi2_inflow, o.convective_limit, flag_section(solid),
-                                                 integrator, dt(h), copt, out);
+                                                 integrator, dt, copt, out);
   };
   std::unique_ptr<FlagRun<Integrator>> start;
   Result first;
   if (o.start_from > 0) {  // the periodic state of the coarser grid first
     first.integrator = name;
     std::printf("from rest on h = %g m:\n", o.start_from);
-    start = make(o.start_from, grid_folder(output, o.start_from));
+    start = make(o.start_from, fsi2_dt(o.start_from), grid_folder(output, o.start_from));
     march(o, *start, first, wall0);
     print_result(first);
     if (!first.periodic) throw SolverFailure("--start-from: no periodic state on the coarser grid by --max-time", first.state.t, first.steps, 0.0);
@@ -177,7 +176,7 @@ Result run_with(const Options& o, const Integrator& integrator, const std::strin
   Result r;
   r.integrator = name;
   r.started_from = o.start_from;
-  const auto sim = make(o.fine_size, output);
+  const auto sim = make(o.fine_size, o.dt > 0 ? o.dt : fsi2_dt(o.fine_size), output);
   if (start) {
     sim->continue_from(*start);
     start.reset();
@@ -277,9 +276,10 @@ void print_table(const std::vector<Result>& rows) {
 //   damping and the viscous fluid make a response to the ramp decay instead;
 // - the frequency of the last two cycles within 10 % of the published 2.0 Hz: the flag's second
 //   bending mode. Clamped-free in plane strain, rho_s A = 200 kg/m, EI = 1.11 N m^2, L = 0.351 m,
-//   the flag's modes in vacuum are at 0.34, 2.12 and 5.9 Hz, and the fluid's added mass lowers
-//   them by a few per cent; 10 % separates the second from its neighbours by a factor of 3 and
-//   more, and from a rigid flag's wake, which at Re = 100 is steady (Turek & Hron's CFD2);
+//   the flag's modes in vacuum are at 0.34, 2.12 and 5.9 Hz (the fluid's added mass and the
+//   drag's tension along the flag shift them); 10 % around 2.0 Hz takes in the second and none
+//   of its neighbours, which lie a factor of 3 and more away. A rigid flag's wake sets no
+//   frequency: at Re = 100 it is steady (Turek & Hron's CFD2);
 // - the constraint u(X_i) = V_i held to 1e-9 of the velocity scale throughout.
 int validate(const Options& base) {
   Checks check;
@@ -317,7 +317,8 @@ void print_help() {
       "  --newmark-gamma G  Newmark with gamma G, beta G / 2 instead (G = 1: FSI1's integrator; 0.5: the trapezoidal rule)\n"
       "  --convective-limit C  the fluid's convective guard (default 4; 0: off)\n"
       "  --start-from H0 run the coarser grid H0 from rest to its periodic state first, then continue on H from\n"
-      "                  there (the fluid and the flag interpolated onto the finer grid): a shorter way in\n"
+      "                  there (the fluid and the flag interpolated onto the finer grid): a shorter way in;\n"
+      "                  H0 takes its own step, --dt is H's\n"
       "  --study         the grids H = 0.02, 0.01, 0.005 m and their table\n"
       "  --output DIR    write history.csv (per grid in DIR/h<H> for --study and --validate) and summary.csv\n"
       "  --validate      H = 0.02 m to t = 5 s, the flutter's onset, with checks; exit code 0 when they pass\n");
@@ -343,7 +344,6 @@ Options parse(int argc, char** argv) {
   require_in_range("--convective-limit", o.convective_limit, 0.0, 100.0);
   if (o.start_from != 0) {
     require_in_range("--start-from", o.start_from, o.fine_size, 0.04);
-    if (o.dt != 0) throw InvalidParameter("--start-from and --dt: choose one (each grid takes its own step)");
     if (o.validate || o.study) throw InvalidParameter("--start-from goes with one run, not --validate or --study");
   }
   return o;
