@@ -78,6 +78,7 @@ struct Options {
   double convective_limit = fsi2_convective_limit;  // the fluid's convective guard (0: off)
   double start_from = 0;       // > 0: run this coarser grid (h, m; its own dt) to its periodic state first and continue from there
   Vector2 grid_shift = Vector2::Zero();  // the refined box moved by this many h in x and in y
+  Vector2 start_shift = Vector2::Zero();  // the same for the grid of --start-from
   std::filesystem::path output{};
   bool study = false;
   bool validate = false;
@@ -159,8 +160,8 @@ Result run_with(const Options& o, const Integrator& integrator, const std::strin
   // elements they visit are kept (a few thousand; no limit) and reused every cycle.
   coupling::CouplingOptions copt;
   copt.max_cached_columns = 0;
-  const auto make = [&](double h, double dt, const std::filesystem::path& out) {
-    return std::make_unique<FlagRun<Integrator>>("FSI2", h, o.grid_shift, fsi2_inflow, o.convective_limit, flag_section(solid),
+  const auto make = [&](double h, const Vector2& shift, double dt, const std::filesystem::path& out) {
+    return std::make_unique<FlagRun<Integrator>>("FSI2", h, shift, fsi2_inflow, o.convective_limit, flag_section(solid),
                                                  integrator, dt, copt, out);
   };
   std::unique_ptr<FlagRun<Integrator>> start;
@@ -168,7 +169,7 @@ Result run_with(const Options& o, const Integrator& integrator, const std::strin
   if (o.start_from > 0) {  // the periodic state of the coarser grid first
     first.integrator = name;
     std::printf("from rest on h = %g m:\n", o.start_from);
-    start = make(o.start_from, fsi2_dt(o.start_from), grid_folder(output, o.start_from));
+    start = make(o.start_from, o.start_shift, fsi2_dt(o.start_from), grid_folder(output, o.start_from));
     march(o, *start, first, wall0);
     print_result(first);
     if (!first.periodic) throw SolverFailure("--start-from: no periodic state on the coarser grid by --max-time", first.state.t, first.steps, 0.0);
@@ -176,7 +177,7 @@ Result run_with(const Options& o, const Integrator& integrator, const std::strin
   Result r;
   r.integrator = name;
   r.started_from = o.start_from;
-  const auto sim = make(o.fine_size, o.dt > 0 ? o.dt : fsi2_dt(o.fine_size), output);
+  const auto sim = make(o.fine_size, o.grid_shift, o.dt > 0 ? o.dt : fsi2_dt(o.fine_size), output);
   if (start) {
     sim->continue_from(*start);
     start.reset();
@@ -319,6 +320,7 @@ void print_help() {
       "  --start-from H0 run the coarser grid H0 from rest to its periodic state first, then continue on H from\n"
       "                  there (the fluid and the flag interpolated onto the finer grid): a shorter way in;\n"
       "                  H0 takes its own step, --dt is H's\n"
+      "  --start-grid-shift F  the grid shift of H0 (default 0; --grid-shift is H's)\n"
       "  --study         the grids H = 0.02, 0.01, 0.005 m and their table\n"
       "  --output DIR    write history.csv (per grid in DIR/h<H> for --study and --validate) and summary.csv\n"
       "  --validate      H = 0.02 m to t = 5 s, the flutter's onset, with checks; exit code 0 when they pass\n");
@@ -335,6 +337,7 @@ Options parse(int argc, char** argv) {
     else if (in.name() == "--newmark-gamma") o.newmark_gamma = in.number();
     else if (in.name() == "--convective-limit") o.convective_limit = in.number();
     else if (in.name() == "--start-from") o.start_from = in.number();
+    else if (in.name() == "--start-grid-shift") o.start_shift.setConstant(in.number());
     else throw InvalidParameter(in.argument() + ": unknown option (see --help)");
   }
   check_common_options(o);
@@ -344,6 +347,7 @@ Options parse(int argc, char** argv) {
   require_in_range("--convective-limit", o.convective_limit, 0.0, 100.0);
   if (o.start_from != 0) {
     require_in_range("--start-from", o.start_from, o.fine_size, 0.04);
+    require_in_range("--start-grid-shift", o.start_shift.x(), -1.0, 1.0);
     if (o.validate || o.study) throw InvalidParameter("--start-from goes with one run, not --validate or --study");
   }
   return o;
