@@ -15,6 +15,7 @@
 //
 //   turek_hron_fsi2                     fine element size h = 0.01 m near the body
 //   turek_hron_fsi2 --fine-size 0.02    another h (m)
+//   turek_hron_fsi2 --start-from 0.02   the coarser grid's periodic state first, then continue on h from there
 //   turek_hron_fsi2 --output DIR        history.csv (t, tip displacement, drag, lift, as it goes) and summary.csv
 //   turek_hron_fsi2 --validate          the coarse grid, the flutter's onset and frequency (CTest)
 //   turek_hron_fsi2 --help
@@ -269,7 +270,7 @@ void print_table(const std::vector<Result>& rows) {
   }
 }
 
-// --validate: the coarse grid h = 0.02 m from rest to t = 5 s (about 5000 steps, a minute), the
+// --validate: the coarse grid h = 0.02 m from rest to t = 5 s (5000 steps, 25-30 s), the
 // onset of the flutter. After the ramp the flag sits bent by about 2e-3 m and begins to swing
 // about that; the checks ask that the swing be the FSI2 flutter, not a response to the start:
 // - at least four cycles of u_y after the ramp (t > 2 s), each of amplitude larger than the one
