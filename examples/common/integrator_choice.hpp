@@ -31,4 +31,11 @@ inline void apply_integrator_option(presets::JellyfishbotParameters& p, const st
   }
 }
 
+/// \brief The --integrator value that apply_integrator_option reads back to p's integrator (one
+/// of the three it offers; a Newmark of other gamma and beta reads as newmark).
+inline const char* integrator_option(const presets::JellyfishbotParameters& p) {
+  if (p.integrator == presets::TimeIntegrator::generalized_alpha) return "generalized-alpha";
+  return p.newmark_gamma == 0.5 && p.newmark_beta == 0.25 ? "trapezoidal" : "newmark";
+}
+
 }  // namespace ephyra::examples

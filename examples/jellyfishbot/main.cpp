@@ -219,12 +219,6 @@ bool is_flag(const std::string& name) {
   return name == "fast" || name == "coarse" || name == "validate" || name == "help";
 }
 
-// The --integrator value of p's integrator (the three the option offers).
-const char* integrator_option(const Parameters& p) {
-  if (p.integrator == presets::TimeIntegrator::generalized_alpha) return "generalized-alpha";
-  return p.newmark_gamma == 0.5 && p.newmark_beta == 0.25 ? "trapezoidal" : "newmark";
-}
-
 // "--dt (from run.ini:12)" or "--dt"
 std::string where(const examples::Settings& s, const std::string& name) {
   const auto& source = s.at(name).source;
@@ -437,7 +431,7 @@ void write_run_record(const Options& o, const std::string& command, const std::s
                                                                                     : "comoving-quiescent")
        << "\n"
        << "contact = " << (p.contact.enabled ? "on" : "off") << "\n"
-       << "integrator = " << integrator_option(p) << "\n"
+       << "integrator = " << examples::integrator_option(p) << "\n"
        << "vtk-interval = " << o.vtk_interval << "\n"
        << "output = " << o.output_directory.string() << "\n";
   });
